@@ -1,0 +1,305 @@
+/*
+ * wheelset.h - libwheelset: exact nonlinear kinematics of a railway wheelset.
+ *
+ * A rigid bicone (base radius R, half cone angle alpha, h = tan alpha) rolls
+ * without slip on two rigid cylindrical rails (radius r, axes 2d apart) and is
+ * towed along the track at constant speed v.  The constraints alone determine
+ * the motion: a planar vector field in the yaw angle psi and the pitch angle
+ * theta.  Equation numbers (x.y.z) refer to the diploma thesis the model comes
+ * from; where the thesis' printed equations violate its own rolling
+ * constraints, libwheelset implements the constraint-consistent form (see
+ * wheelset(3), section ERRATA):
+ *   - (2.3.59)-(2.3.63): the printed theta-rate lacks a factor 1/cos^2 psi and
+ *     the printed S a factor W/cos psi; hence a21, b30, mu, nu and everything
+ *     built on them (beta, (3.2.32)-(3.2.33)) differ from the thesis;
+ *   - (3.3.67), (3.3.70): the last term is (1/2) psi^2 (mu/nu) e^(nu psi^2).
+ *
+ * Conventions
+ *   - Every function is pure and reentrant: no global or static mutable
+ *     state, no allocation, no I/O, no errno.  Results go to out-pointers.
+ *   - Functions return WHEELSET_OK (0) or a negative WHEELSET_E* code.  On
+ *     failure the outputs are left untouched; WHEELSET_OK is never returned
+ *     with a non-finite output.
+ *   - Angles in radians.  In the dimensionless API lengths are in units of d
+ *     (half the distance of the rail axes); time is physical: V = v h / d has
+ *     unit 1/s, fields are rates in 1/s.
+ *   - Names: the thesis calls theta the "pitch" (rotation about the track
+ *     axis; railway codes say "roll") and phi the "roll" (rotation about the
+ *     wheelset axis; railway codes say "spin").
+ *   - Domain: the Euler angles need |psi| < pi/2 and tangency needs
+ *     |h tan psi| < 1 (2.3.15); outside, state functions return
+ *     WHEELSET_EDOMAIN.  Within it the closed forms are analytic; the
+ *     physical region is further bounded by the apex and base-circle
+ *     conditions (3.1.6), (3.1.8), reported as flags (wheelset_domain,
+ *     wheelset_contact_solve), not as errors.
+ *   - Floating point: valid input raises no floating-point exception other
+ *     than inexact (and underflow for tiny results).  Hostile input (huge or
+ *     subnormal values) is rejected or handled without trapping on
+ *     invalid, divide-by-zero or overflow wherever the library can tell in
+ *     advance; see wheelset(3).
+ *
+ * The header includes only <stddef.h> and compiles as C89, C99 and C++.
+ */
+#ifndef WHEELSET_H
+#define WHEELSET_H
+
+#include <stddef.h>
+
+#ifndef WHEELSET_API
+#  if defined(__GNUC__) && __GNUC__ >= 4
+#    define WHEELSET_API __attribute__((visibility("default")))
+#  else
+#    define WHEELSET_API
+#  endif
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- version */
+
+#define WHEELSET_VERSION_MAJOR 1
+#define WHEELSET_VERSION_MINOR 0
+#define WHEELSET_VERSION_PATCH 0
+/* 10000*major + 100*minor + patch of this header. */
+#define WHEELSET_VERSION_NUMBER \
+    (10000 * WHEELSET_VERSION_MAJOR + 100 * WHEELSET_VERSION_MINOR + WHEELSET_VERSION_PATCH)
+
+/* 10000*major + 100*minor + patch of the library actually linked. */
+WHEELSET_API int wheelset_version(void);
+
+/* ------------------------------------------------------------ error codes */
+
+#define WHEELSET_OK          0  /* success */
+#define WHEELSET_EINVAL     (-1) /* NULL pointer, NaN/Inf, non-physical parameter */
+#define WHEELSET_EDOMAIN    (-2) /* state outside the model's domain */
+#define WHEELSET_ESINGULAR  (-3) /* a denominator of the model vanishes */
+#define WHEELSET_ESTEP      (-4) /* step size underflow */
+#define WHEELSET_EMAXSTEPS  (-5) /* step limit reached */
+#define WHEELSET_ECALLBACK  (-6) /* the user's right-hand side returned non-zero */
+#define WHEELSET_ENOCONV    (-7) /* an iteration or quadrature did not converge */
+
+/* A static, never NULL, English description of code ("unknown error code"
+ * for codes the library does not know). */
+WHEELSET_API const char *wheelset_strerror(int code);
+
+/* ------------------------------------------------------------------ model */
+
+/* Physical geometry, SI units (frozen for 1.x):
+ *   R      base-circle radius of the bicone [m], R > 0
+ *   alpha  half opening angle of the cones [rad], 0 < alpha < pi/2; h = tan alpha
+ *   r      radius of the rail heads (cylinders) [m], r >= 0
+ *   d      half distance of the rail axes [m], d > 0 (about 0.75 m)
+ *   v      towing speed along the track [m/s], finite (v < 0 runs backwards) */
+typedef struct wheelset_geometry {
+    double R, alpha, r, d, v;
+} wheelset_geometry;
+
+/* Dimensionless model (frozen for 1.x), (2.3.27), (2.3.64):
+ *   h = tan alpha, k = R/(d h), l = r h/(d sqrt(1+h^2)), V = v h/d [1/s].
+ * Physical when all are finite, h > 0, 1 - l > 0 and k - 1 + l > 0
+ * (contact points inside the cones in the natural position, Fig. 2.10):
+ * then d-hat/d = 1 - l and R-hat/d = h (k - 1 + l). */
+typedef struct wheelset_model {
+    double h, k, l, V;
+} wheelset_model;
+
+/* Converts a geometry to the model (2.3.27), (2.3.64).
+ * WHEELSET_EINVAL: NULL, non-finite field, R <= 0, alpha outside (0, pi/2),
+ * r < 0, d <= 0, or a resulting model that fails wheelset_model_check. */
+WHEELSET_API int wheelset_model_from_geometry(const wheelset_geometry *g, wheelset_model *m);
+
+/* WHEELSET_OK when m is physical (see wheelset_model), else WHEELSET_EINVAL. */
+WHEELSET_API int wheelset_model_check(const wheelset_model *m);
+
+/* ------------------------------------------------------ constraint solver */
+
+#define WHEELSET_CONTACT_APEX_OK 1u /* chi_l < k and chi_r > -k: no contact beyond an apex (3.1.6) */
+#define WHEELSET_CONTACT_BASE_OK 2u /* chi_l > 0 and chi_r < 0: each contact on its own cone (3.1.8) */
+
+/* Contact geometry of the state (psi, theta) (frozen for 1.x).  Lengths in
+ * units of d.  Left (l) is the rail at y = +d, right (r) at y = -d. */
+typedef struct wheelset_contact {
+    double y, z;                   /* wheelset centre (2.3.38)-(2.3.39) */
+    double chi_l, chi_r;           /* contact points on the wheelset axis (2.3.30)-(2.3.31) */
+    double xi_l, xi_r;             /* contact points along the rails, for x = 0 (2.3.32), (2.3.37) */
+    double gamma_l, gamma_r;       /* rail surface angles of the contact points (2.3.19)-(2.3.20) */
+    double phidelta_l, phidelta_r; /* phi + delta of the contact points (2.3.14)-(2.3.16) */
+    unsigned flags;                /* WHEELSET_CONTACT_APEX_OK | WHEELSET_CONTACT_BASE_OK */
+} wheelset_contact;
+
+/* Solves the geometric constraints (coincidence and tangency, (2.2.26)-(2.2.27))
+ * in closed form: the wheelset position and both contact points for the yaw
+ * psi and pitch theta, on the physical branches cos(phi+delta) = +W,
+ * cos(theta+gamma) = +W/sqrt(1+h^2).  Outside the apex/base limits the
+ * closed form still solves the equations of the unbounded cones; flags tell.
+ * Errors: EINVAL (NULL, non-finite, non-physical m), EDOMAIN (|psi| >= pi/2,
+ * |h tan psi| >= 1). */
+WHEELSET_API int wheelset_contact_solve(const wheelset_model *m, double psi, double theta,
+                                        wheelset_contact *c);
+
+/* ---------------------------------------------------------- vector fields */
+
+/* The constraint-consistent equations of motion (ERRATA E1, E2; they replace
+ * (2.3.59)-(2.3.63), (3.1.1)-(3.1.2), (3.2.5)-(3.2.6)).  With
+ *   G = (cos theta cos psi - l)/cos^2 psi,  W = sqrt(1 - h^2 tan^2 psi),
+ *   D = G (k - G) h^2 + sin^2 theta W^2:
+ *   x'/d = V/h,  phi' = G S,  psi' = -sin theta S,
+ *   theta' = h^2 sin psi (k - G)/(cos^2 psi - h^2 sin^2 psi) S,
+ *   S = V W/(cos psi D)    [1/s].
+ * All return EINVAL (NULL, non-finite, non-physical m), EDOMAIN (|psi| >= pi/2,
+ * |h tan psi| >= 1); those with S return ESINGULAR where D = 0 (the singular
+ * curves (3.1.11)) or S overflows. */
+
+/* S = X3 = d tau/dt, the speed factor (3.2.1) [1/s]. */
+WHEELSET_API int wheelset_speed_S(const wheelset_model *m, double psi, double theta, double *S);
+
+/* X = (d psi/dt, d theta/dt) [1/s], (3.1.1)-(3.1.2) corrected. */
+WHEELSET_API int wheelset_field_X(const wheelset_model *m, double psi, double theta, double out[2]);
+
+/* Z = (d psi/d tau, d theta/d tau) = X/S, (3.2.5)-(3.2.6) corrected:
+ * Z = (-sin theta, h^2 sin psi (k - G)/(cos^2 psi - h^2 sin^2 psi)).
+ * Regular across the singular curves of S (no ESINGULAR). */
+WHEELSET_API int wheelset_field_Z(const wheelset_model *m, double psi, double theta, double out[2]);
+
+/* Y: q = (x/d, phi, psi, theta) -> dq/dt = (V/h, G S, X1, X2) [1/s].
+ * x/d and phi are cyclic (must be finite, do not enter the rates). */
+WHEELSET_API int wheelset_field_Y(const wheelset_model *m, const double q[4], double dq[4]);
+
+/* Right-hand sides of type wheelset_rhs for the integrators; user points to
+ * a const wheelset_model.  They return 0, +1 where the state is outside the
+ * domain or on a singular curve (EDOMAIN, ESINGULAR of the field: an
+ * adaptive integrator retries with a smaller step), or the negative
+ * WHEELSET_EINVAL for a NULL pointer, non-finite state or non-physical model.
+ *   wheelset_rhs_X:  y = (psi, theta), n = 2, time t [s];
+ *   wheelset_rhs_Z:  y = (psi, theta), n = 2, time tau;
+ *   wheelset_rhs_Y:  y = (x/d, phi, psi, theta), n = 4, time t [s];
+ *   wheelset_rhs_XT: y = (psi, theta, tau), n = 3: X extended by
+ *                    d tau/dt = S (3.2.1), time t [s]. */
+WHEELSET_API int wheelset_rhs_X(double t, const double *y, double *dydt, void *user);
+WHEELSET_API int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user);
+WHEELSET_API int wheelset_rhs_Y(double t, const double *y, double *dydt, void *user);
+WHEELSET_API int wheelset_rhs_XT(double t, const double *y, double *dydt, void *user);
+
+/* ------------------------------------------ linear and third-order analysis */
+
+/* Taylor coefficients of X at the origin (3.1.24)-(3.1.26) and the constants
+ * of the reduced oscillator (3.2.16) (frozen for 1.x):
+ *   psi'   = a01 theta + a03 theta^3 + a21 psi^2 theta + O(4)
+ *   theta' = b10 psi   + b30 psi^3   + b12 psi theta^2 + O(4)
+ *   omega2 = -a01 b10 [1/s^2], mu = -(a01 b30 + a21 b10) [1/s^2],
+ *   nu = -(b12/a01 + 3 a03 b10/a01^2 + 2 a21/a01) [1].
+ * Units: a01, b10 [1/s]; a03, a21, b30, b12 [1/s]. */
+typedef struct wheelset_cubic {
+    double a01, b10, a03, a21, b30, b12, omega2, mu, nu;
+} wheelset_cubic;
+
+/* omega = |V|/(h (1-l) sqrt(k-1+l)) [rad/s], (3.1.19); equals Lorant's (1.2.3).
+ * EINVAL for NULL or a non-physical model. */
+WHEELSET_API int wheelset_omega(const wheelset_model *m, double *omega);
+
+/* Klingel's omega_K = |v| sqrt(h/(d-hat R-hat)) [rad/s], (1.2.2) with
+ * d-hat = d - r h/sqrt(1+h^2) (3.1.21), R-hat = R - h d-hat (3.1.22).
+ * Not the model's frequency unless r = 0: omega = omega_K sqrt(d/d-hat).
+ * EINVAL as wheelset_model_from_geometry. */
+WHEELSET_API int wheelset_omega_klingel(const wheelset_geometry *g, double *omega);
+
+/* Lorant's omega_L = |v| sqrt(h d/(d-hat^2 R-hat)) [rad/s], (1.2.3), (3.1.23). */
+WHEELSET_API int wheelset_omega_lorant(const wheelset_geometry *g, double *omega);
+
+/* Exact closed forms of the coefficients of wheelset_cubic for the corrected
+ * field (derived symbolically once; see src/analysis.c).  omega2 == -a01 b10.
+ * For small h: mu/omega2 -> 5/6, nu -> -4 (the thesis' -7/6, -3 belong to
+ * the printed field).  EINVAL for NULL or a non-physical model. */
+WHEELSET_API int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *c);
+
+/* -------------------------------------------------------- reduced oscillator */
+
+/* psi'' + omega2 psi + mu psi^3 + nu psi psi'^2 = 0 (3.3.1).  These read only
+ * omega2, mu and nu of c (any finite values; beta and wheelset_approx_psi
+ * need omega2 > 0).  With s = nu psi^2 they use expm1 and series so that
+ * they stay accurate as nu -> 0 (the Duffing limit (3.3.21) is exact at
+ * nu = 0) and for large |s|.  Errors: EINVAL (NULL, non-finite input),
+ * EDOMAIN (the result overflows, e.g. e^(nu psi^2) > DBL_MAX). */
+
+/* E = T + U (3.3.18). */
+WHEELSET_API int wheelset_energy(const wheelset_cubic *c, double psi, double psidot, double *E);
+/* T = (1/2) psidot^2 e^(nu psi^2) (3.3.14). */
+WHEELSET_API int wheelset_kinetic(const wheelset_cubic *c, double psi, double psidot, double *T);
+/* U = int_0^psi (omega2 s + mu s^3) e^(nu s^2) ds (3.3.12)-(3.3.13). */
+WHEELSET_API int wheelset_potential(const wheelset_cubic *c, double psi, double *U);
+/* p = psidot e^(nu psi^2) (3.3.63). */
+WHEELSET_API int wheelset_momentum(const wheelset_cubic *c, double psi, double psidot, double *p);
+/* H(psi, p) = (1/2) p^2 e^(-nu psi^2) + U(psi) ((3.3.67) corrected), so that
+ * H(psi, p(psi, psidot)) = E(psi, psidot). */
+WHEELSET_API int wheelset_hamiltonian(const wheelset_cubic *c, double psi, double p, double *H);
+/* out = (dpsi/dt, dp/dt) = (p e^(-nu psi^2),
+ *        nu psi p^2 e^(-nu psi^2) - (omega2 psi + mu psi^3) e^(nu psi^2)) (3.3.68). */
+WHEELSET_API int wheelset_hamilton_eqs(const wheelset_cubic *c, double psi, double p, double out[2]);
+/* L = T - U ((3.3.70) corrected, (3.3.73)). */
+WHEELSET_API int wheelset_lagrangian(const wheelset_cubic *c, double psi, double psidot, double *L);
+/* beta = sqrt(omega2 + A^2 (3 mu + nu omega2)/4) [rad/s], (3.3.104)-(3.3.105):
+ * the first-order perturbation frequency of the orbit with amplitude A.
+ * EDOMAIN when omega2 <= 0 or the radicand is negative. */
+WHEELSET_API int wheelset_beta(const wheelset_cubic *c, double A, double *beta);
+/* psi(t) ~ A cos(beta t) + A^3 (mu - nu omega2)/(32 beta^2) (cos 3 beta t - cos beta t)
+ * (3.3.106), with beta of wheelset_beta; errors as wheelset_beta. */
+WHEELSET_API int wheelset_approx_psi(const wheelset_cubic *c, double A, double t, double *psi);
+
+/* ------------------------------------------------------------- phase plane */
+
+#define WHEELSET_DOMAIN_TANGENT 1u /* |h tan psi| < 1: tangency possible (2.3.15) */
+#define WHEELSET_DOMAIN_APEX    2u /* apex condition (3.1.6) holds on both sides */
+#define WHEELSET_DOMAIN_BASE    4u /* base-circle condition (3.1.8) holds on both sides */
+#define WHEELSET_DOMAIN_REGULAR 8u /* D > 0: S finite and positive (off the singular curves (3.1.11)) */
+#define WHEELSET_DOMAIN_PHYSICAL (WHEELSET_DOMAIN_TANGENT | WHEELSET_DOMAIN_APEX | WHEELSET_DOMAIN_BASE)
+
+/* Classifies (psi, theta): the WHEELSET_DOMAIN_* flags that hold.  Unlike the
+ * state functions it returns WHEELSET_OK with flags = 0 where tangency is
+ * impossible (|h tan psi| >= 1).  The physical region (PHYSICAL set) lies
+ * inside REGULAR.  Errors: EINVAL (NULL, non-finite, non-physical m),
+ * EDOMAIN (|psi| >= pi/2, where the Euler angles are singular). */
+WHEELSET_API int wheelset_domain(const wheelset_model *m, double psi, double theta, unsigned *flags);
+
+/* Restriction curves theta(psi) of the apex (3.1.7) and base-circle (3.1.9)
+ * conditions.  With b = arccos(h/(cos psi sqrt(1+h^2))) and
+ *   apex: a = arccos(h (k cos^2 psi + l)/(cos^2 psi sqrt(1+h^2))),
+ *   base: a = arccos(h (k h^2 sin^2 psi + l)/(cos^2 psi sqrt(1+h^2))),
+ * branch +1 / -1 give the two curves that bound the physical band around
+ * theta = 0:  apex theta = +-(b - a), base theta = +-(a - b);
+ * branch +2 / -2 give the other two of (3.1.7)/(3.1.9): theta = +-(a + b).
+ * Errors: EINVAL (NULL, non-finite, non-physical m, other branch values),
+ * EDOMAIN (|psi| >= pi/2, |h tan psi| >= 1, or no curve at this psi: the
+ * argument of arccos exceeds 1). */
+WHEELSET_API int wheelset_apex_curve(const wheelset_model *m, double psi, int branch, double *theta);
+WHEELSET_API int wheelset_base_curve(const wheelset_model *m, double psi, int branch, double *theta);
+
+/* The saddle points (psi_3, 0), (psi_4, 0) = (-psi_s, 0), (psi_s, 0) of Z
+ * (3.1.14): cos psi_s = (1 + sqrt(1 - 4 k l))/(2k) when 1 - 4kl > 0,
+ * cos psi_s <= 1 and |h tan psi_s| < 1.  (The other root of (3.1.14),
+ * cos psi = (1 - sqrt(1 - 4kl))/(2k), is a centre of Z, not a saddle, and is
+ * not reported.)  On success psi[0] = -psi_s, psi[1] = +psi_s and
+ * *count = 2, or *count = 0 and psi untouched when there is no saddle.
+ * On S these are the points where D = 0 touches the closure of the physical
+ * region.  EINVAL for NULL or a non-physical model. */
+WHEELSET_API int wheelset_saddles(const wheelset_model *m, double psi[2], int *count);
+
+/* ------------------------------------------------------------- integrators */
+
+/* Right-hand side y' = f(t, y) of an n-dimensional system.  Return 0 on
+ * success, > 0 to ask the adaptive integrator for a smaller step (the state
+ * is outside where f is defined), < 0 to stop with WHEELSET_ECALLBACK. */
+typedef int (*wheelset_rhs)(double t, const double *y, double *dydt, void *user);
+
+/* @@INTEGRATORS@@ */
+
+/* ------------------------------------------------------ beyond the thesis */
+
+/* @@BEYOND@@ */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* WHEELSET_H */

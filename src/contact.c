@@ -1,0 +1,72 @@
+/* contact.c - the geometric constraints solved in closed form (section 2.3). */
+#include "internal.h"
+
+/*
+ * Method: the difference of the coincidence constraints (2.3.28)-(2.3.29)
+ * gives Sigma = (chi_l + chi_r)/2 = -sin theta/(h W) (2.3.31) and
+ * Delta = (chi_l - chi_r)/2 = (cos theta cos psi - l - k h^2 sin^2 psi)/(cos^2 psi W^2)
+ * (2.3.30), in units of d.
+ */
+void ws_contact_chi(const wheelset_model *m, const ws_state *s, double *chi_l, double *chi_r)
+{
+    double h = m->h;
+    double sigma = -s->sth / (h * s->W);
+    double delta = (s->cth * s->cpsi - m->l - m->k * h * h * s->spsi * s->spsi) / s->cW2;
+    *chi_l = sigma + delta;
+    *chi_r = sigma - delta;
+}
+
+/*
+ * Method: tangency (2.3.14)-(2.3.20): sin(phi+delta) = -+h tan psi,
+ * cos(phi+delta) = W; sin(theta+gamma) = -+h/(cos psi sqrt(1+h^2)),
+ * cos(theta+gamma) = W/sqrt(1+h^2), so theta + gamma = -+atan(h/(cos psi W)).
+ * Coincidence: with N = (1+h^2)(cos theta cos psi - l) - k h^2,
+ *   y = sin theta N/(h W), z = cos psi W/h - cos theta N/(h W)   (2.3.38)-(2.3.39),
+ *   (xi_l + xi_r)/2 = (1+h^2) sin psi sin theta/(h W)             (2.3.37), x = 0,
+ *   (xi_l - xi_r)/2 = -sin psi N/(cos^2 psi W^2)                  (2.3.32),
+ * and chi from ws_contact_chi.  (The thesis' (2.3.24) and (2.3.29) row 1
+ * carry sign misprints; (2.3.32) is right.)
+ * Special cases: see the header; the apex/base limits only set flags.
+ * Accuracy: checked against a Newton solve of the raw surface equations
+ * (tests/oracle) to 1e-10 relative; see tests/test_contact.c.
+ */
+int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wheelset_contact *c)
+{
+    ws_state s;
+    wheelset_contact out;
+    double h, hW, N, xs, xd, tg, tp;
+    int rc = ws_state_init(m, psi, theta, &s);
+    if (rc != WHEELSET_OK)
+        return rc;
+    if (!c)
+        return WHEELSET_EINVAL;
+    h = m->h;
+    hW = h * s.W;
+    N = (1.0 + h * h) * (s.cth * s.cpsi - m->l) - m->k * h * h;
+    out.y = s.sth * N / hW;
+    out.z = s.cpsi * s.W / h - s.cth * N / hW;
+    ws_contact_chi(m, &s, &out.chi_l, &out.chi_r);
+    xs = (1.0 + h * h) * s.spsi * s.sth / hW;
+    xd = -s.spsi * N / s.cW2;
+    out.xi_l = xs + xd;
+    out.xi_r = xs - xd;
+    tg = atan(h / (s.cpsi * s.W));
+    out.gamma_l = -theta - tg;
+    out.gamma_r = -theta + tg;
+    tp = atan(h * s.spsi / (s.cpsi * s.W));
+    out.phidelta_l = -tp;
+    out.phidelta_r = tp;
+    out.flags = 0u;
+    if (out.chi_l < m->k && out.chi_r > -m->k)
+        out.flags |= WHEELSET_CONTACT_APEX_OK;
+    if (out.chi_l > 0.0 && out.chi_r < 0.0)
+        out.flags |= WHEELSET_CONTACT_BASE_OK;
+    {
+        const double v[10] = { out.y, out.z, out.chi_l, out.chi_r, out.xi_l, out.xi_r,
+                               out.gamma_l, out.gamma_r, out.phidelta_l, out.phidelta_r };
+        if (!ws_all_finite(v, 10))
+            return WHEELSET_EDOMAIN;
+    }
+    *c = out;
+    return WHEELSET_OK;
+}
