@@ -149,7 +149,7 @@ int wheelset_rhs_XT(double t, const double *y, double *dydt, void *user)
     double S, x[2];
     int rc;
     (void)t;
-    if (!y || !dydt)
+    if (!y || !dydt || !ws_finite(y[2]))
         return WHEELSET_EINVAL;
     rc = ws_state_init(m, y[0], y[1], &s);
     if (rc == WHEELSET_OK)

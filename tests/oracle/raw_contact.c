@@ -315,9 +315,12 @@ static ld norm_inf(int n, const ld *v)
     return m;
 }
 
-/* Newton's method at fixed (psi, theta) from u; central-difference Jacobian.
- * Stops when the update is below ~1e-18 relative (long double), then does two
- * extra iterations.  Returns 0 when converged with a tiny residual. */
+/* Newton's method at fixed (psi, theta) from u; central-difference Jacobian
+ * (relative error ~1e-12, so each step contracts the error by ~1e-12).
+ * Once the update is below 1e-15 relative it does two extra iterations, which
+ * take the error to the long double round-off floor (~1e-19 times the
+ * condition number; a stricter update test can cycle at that floor).
+ * Returns 0 when converged with a residual below 1e-16. */
 static int newton(const prm *p, ld psi, ld theta, ld u[NU], int maxit)
 {
     int it, extra = -1;
@@ -345,7 +348,7 @@ static int newton(const prm *p, ld psi, ld theta, ld u[NU], int maxit)
         if (extra >= 0) {
             if (++extra >= 2)
                 break;
-        } else if (norm_inf(NU, du) <= 1e-18L * (1.0L + norm_inf(NU, u))) {
+        } else if (norm_inf(NU, du) <= 1e-15L * (1.0L + norm_inf(NU, u))) {
             extra = 0;
         }
     }
@@ -490,7 +493,7 @@ static int rolling_system(double h, double k, double l, double V, double psi, do
     ld u[NU], Rot[3][3], a[3], Ai[3][5];
     int i, j;
 
-    if (c == NULL || !isfinite(V) || !(V > 0.0) || make_prm(h, k, l, &p) != RAW_OK ||
+    if (c == NULL || !isfinite(V) || !(V != 0.0) || make_prm(h, k, l, &p) != RAW_OK ||
         check_state(&p, psi, theta) != RAW_OK)
         return RAW_EINVAL;
     to_ld(c, u);
@@ -561,7 +564,7 @@ int raw_rates(double h, double k, double l, double V, double psi, double theta,
             r2 += s * s;
         }
         (void)res;
-        *residual_out = (double)(sqrtl(r2) / v);
+        *residual_out = (double)(sqrtl(r2) / fabsl(v));
     }
     return RAW_OK;
 }
@@ -593,7 +596,7 @@ double raw_rolling_residual(double h, double k, double l, double V, double psi, 
         ld s = A[i][0] * x[0] + A[i][1] * x[1] - b[i];
         r2 += s * s;
     }
-    return (double)(sqrtl(r2) / v);
+    return (double)(sqrtl(r2) / fabsl(v));
 }
 
 double raw_omega_selfcheck(double phi, double psi, double theta, double phidot, double psidot,

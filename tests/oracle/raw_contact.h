@@ -61,7 +61,7 @@ double raw_contact_residual(double h, double k, double l, double psi, double the
 
 /* Rates from the rolling and pulling constraints at the contact c (which is
  * first polished by a few long double Newton steps).  Outputs: phidot,
- * psidot, thetadot in 1/s, ydot, zdot in d/s, residual = ||A u - b||_2 / v of
+ * psidot, thetadot in 1/s, ydot, zdot in d/s, residual = ||A u - b||_2 / |v| of
  * the 6 rolling equations (dimensionless; ~1e-17 for a consistent system).
  * Any output pointer may be NULL.  Returns RAW_OK or a negative code. */
 int raw_rates(double h, double k, double l, double V, double psi, double theta,
@@ -69,7 +69,7 @@ int raw_rates(double h, double k, double l, double V, double psi, double theta,
               double *ydot, double *zdot, double *residual);
 
 /* Smallest rolling-constraint residual over (ydot, zdot) for the given rates
- * (phidot, psidot, thetadot), i.e. min ||A u - b||_2 / v over the two free
+ * (phidot, psidot, thetadot), i.e. min ||A u - b||_2 / |v| over the two free
  * unknowns (dimensionless).  Use it to show that a field violates (2.2.28).
  * NAN on bad input. */
 double raw_rolling_residual(double h, double k, double l, double V, double psi, double theta,
