@@ -123,7 +123,7 @@ static int ws_rhs_code(int rc)
 int wheelset_rhs_X(double t, const double *y, double *dydt, void *user)
 {
     (void)t;
-    if (!y)
+    if (!y || !dydt)
         return WHEELSET_EINVAL;
     return ws_rhs_code(wheelset_field_X((const wheelset_model *)user, y[0], y[1], dydt));
 }
@@ -131,7 +131,7 @@ int wheelset_rhs_X(double t, const double *y, double *dydt, void *user)
 int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user)
 {
     (void)t;
-    if (!y)
+    if (!y || !dydt)
         return WHEELSET_EINVAL;
     return ws_rhs_code(wheelset_field_Z((const wheelset_model *)user, y[0], y[1], dydt));
 }
@@ -139,6 +139,8 @@ int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user)
 int wheelset_rhs_Y(double t, const double *y, double *dydt, void *user)
 {
     (void)t;
+    if (!y || !dydt)
+        return WHEELSET_EINVAL;
     return ws_rhs_code(wheelset_field_Y((const wheelset_model *)user, y, dydt));
 }
 
