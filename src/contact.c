@@ -21,7 +21,8 @@ void ws_contact_chi(const wheelset_model *m, const ws_state *s, double *chi_l, d
  * cos(phi+delta) = W; sin(theta+gamma) = -+h/(cos psi sqrt(1+h^2)),
  * cos(theta+gamma) = W/sqrt(1+h^2), so theta + gamma = -+atan(h/(cos psi W)).
  * Coincidence: with N = (1+h^2)(cos theta cos psi - l) - k h^2,
- *   y = sin theta N/(h W), z = cos psi W/h - cos theta N/(h W)   (2.3.38)-(2.3.39),
+ *   y = sin theta N/(h W), z = cos psi W/h - cos theta N/(h W)   (2.3.38)-(2.3.39)
+ *   (z evaluated in an equivalent form without cancellation),
  *   (xi_l + xi_r)/2 = (1+h^2) sin psi sin theta/(h W)             (2.3.37), x = 0,
  *   (xi_l - xi_r)/2 = -sin psi N/(cos^2 psi W^2)                  (2.3.32),
  * and chi from ws_contact_chi.  (The thesis' (2.3.24) and (2.3.29) row 1
@@ -44,7 +45,13 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
     hW = h * s.W;
     N = (1.0 + h * h) * (s.cth * s.cpsi - m->l) - m->k * h * h;
     out.y = s.sth * N / hW;
-    out.z = s.cpsi * s.W / h - s.cth * N / hW;
+    /* z = (cos psi W^2 - cos theta N)/(h W), expanded so that no two large
+     * terms cancel (for small h the naive form loses ~1.5 digits):
+     * cos psi sin^2 theta + h^2 (cos theta (k - cos theta cos psi)
+     * - sin^2 psi/cos psi) + (1 + h^2) l cos theta. */
+    out.z = (s.cpsi * s.sth * s.sth
+             + h * h * (s.cth * (m->k - s.cth * s.cpsi) - s.spsi * s.spsi / s.cpsi)
+             + (1.0 + h * h) * m->l * s.cth) / hW;
     ws_contact_chi(m, &s, &out.chi_l, &out.chi_r);
     xs = (1.0 + h * h) * s.spsi * s.sth / hW;
     xd = -s.spsi * N / s.cW2;

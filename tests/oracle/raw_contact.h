@@ -62,7 +62,7 @@ double raw_contact_residual(double h, double k, double l, double psi, double the
 /* Rates from the rolling and pulling constraints at the contact c (which is
  * first polished by a few long double Newton steps).  Outputs: phidot,
  * psidot, thetadot in 1/s, ydot, zdot in d/s, residual = ||A u - b||_2 / |v| of
- * the 6 rolling equations (dimensionless; ~1e-17 for a consistent system).
+ * the 6 rolling equations (dimensionless; measured <= 5e-19 for the consistent system).
  * Any output pointer may be NULL.  Returns RAW_OK or a negative code. */
 int raw_rates(double h, double k, double l, double V, double psi, double theta,
               const raw_contact *c, double *phidot, double *psidot, double *thetadot,
