@@ -252,7 +252,7 @@ WHEELSET_API int wheelset_approx_psi(const wheelset_cubic *c, double A, double t
 #define WHEELSET_DOMAIN_TANGENT 1u /* |h tan psi| < 1: tangency possible (2.3.15) */
 #define WHEELSET_DOMAIN_APEX    2u /* apex condition (3.1.6) holds on both sides */
 #define WHEELSET_DOMAIN_BASE    4u /* base-circle condition (3.1.8) holds on both sides */
-#define WHEELSET_DOMAIN_REGULAR 8u /* D > 0: S finite and positive (off the singular curves (3.1.11)) */
+#define WHEELSET_DOMAIN_REGULAR 8u /* D > 0: off the singular curves (3.1.11); S finite, of the sign of V */
 #define WHEELSET_DOMAIN_PHYSICAL (WHEELSET_DOMAIN_TANGENT | WHEELSET_DOMAIN_APEX | WHEELSET_DOMAIN_BASE)
 
 /* Classifies (psi, theta): the WHEELSET_DOMAIN_* flags that hold.  Unlike the
@@ -292,11 +292,219 @@ WHEELSET_API int wheelset_saddles(const wheelset_model *m, double psi[2], int *c
  * is outside where f is defined), < 0 to stop with WHEELSET_ECALLBACK. */
 typedef int (*wheelset_rhs)(double t, const double *y, double *dydt, void *user);
 
-/* @@INTEGRATORS@@ */
+/* Fixed-step classic Runge-Kutta (RK4).
+ *
+ * Method: Kutta's 4-stage tableau c = (0, 1/2, 1/2, 1), b = (1, 2, 2, 1)/6
+ * (Hairer, Norsett, Wanner, Solving ODE I, Table II.1.2): exactly 4 calls of
+ * f per step, no step doubling, no evaluation outside the step.
+ * Accuracy: global error O(dt^4); no error control.
+ *
+ * wheelset_rk4_work_len: doubles of caller workspace for n equations
+ * (4 n; 0 when n == 0 or 4 n overflows).  Both functions use at most that
+ * many doubles of work and nothing after them.
+ *
+ * wheelset_rk4_step: one step from (t, y) to t + dt (dt < 0 goes backwards),
+ * y overwritten with the new state.
+ * wheelset_rk4: nsteps steps from t0 to t1 (t1 < t0 goes backwards) at the
+ * nodes t0 + i dt, dt = (t1 - t0)/nsteps; the last step ends exactly at t1
+ * (no sliver step); t0 == t1 returns WHEELSET_OK without calling f.
+ *
+ * Errors (y untouched on every error, also after some steps were taken):
+ *   WHEELSET_EINVAL     NULL f, y or work, n == 0, nsteps == 0, non-finite
+ *                       t, dt, t0, t1 or y;
+ *   WHEELSET_ECALLBACK  f returned non-zero; with no step control a
+ *                       "retry with a smaller step" (> 0) cannot be honoured,
+ *                       so it stops like < 0;
+ *   WHEELSET_EDOMAIN    a step produced a non-finite state (f returned
+ *                       NaN/Inf, or the solution overflowed). */
+WHEELSET_API size_t wheelset_rk4_work_len(size_t n);
+WHEELSET_API int wheelset_rk4_step(wheelset_rhs f, void *user, size_t n, double t, double dt,
+                                   double *y, double *work);
+WHEELSET_API int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1,
+                              size_t nsteps, double *y, double *work);
+
+/* Options of the adaptive integrator.  Set size = sizeof(wheelset_rk45_opts);
+ * the library reads only the fields that fit in size (the others take their
+ * defaults).  A NULL opts gives all defaults.
+ *   rtol, atol  relative and absolute tolerance, > 0 (default 1e-6 each);
+ *   h_init      first step [time units], 0 = automatic (Hairer's algorithm);
+ *   h_min       smallest step, 0 = none; a step rejected at h_min fails with
+ *               WHEELSET_ESTEP (the last step, landing on t_end, may be
+ *               shorter);
+ *   h_max       largest step, 0 = none;
+ *   max_steps   total step attempts (accepted + rejected) of one
+ *               wheelset_rk45 call or of one stepping state, 0 = default
+ *               (10^7). */
+typedef struct wheelset_rk45_opts {
+    size_t size;
+    double rtol, atol, h_init, h_min, h_max;
+    size_t max_steps;
+} wheelset_rk45_opts;
+
+/* Statistics.  Set size = sizeof(wheelset_rk45_stats); the library writes
+ * only the fields that fit in size.  nfev counts every call of f (including
+ * the starting-step probe), naccept/nreject the accepted/rejected steps,
+ * h_last the signed size of the last accepted step (0 before any). */
+typedef struct wheelset_rk45_stats {
+    size_t size;
+    size_t nfev, naccept, nreject;
+    double h_last;
+} wheelset_rk45_stats;
+
+/* Doubles of caller memory for wheelset_rk45 and for a stepping state with n
+ * equations (20 + 15 n; 0 when n == 0 or the length overflows).  The library
+ * never writes after that length. */
+WHEELSET_API size_t wheelset_rk45_work_len(size_t n);
+
+/* Adaptive Dormand-Prince 5(4): integrates y' = f(t, y) from *t to t_end
+ * (either direction), landing exactly on t_end.
+ *
+ * Method: the 7-stage FSAL pair of Dormand and Prince (J. Comput. Appl.
+ * Math. 6 (1980) 19-26; HNW I, Table II.5.2), 6 calls of f per step, local
+ * extrapolation (the 5th-order solution is propagated).  Error norm
+ *   err = sqrt(mean_i (e_i/sc_i)^2), sc_i = atol + rtol max(|y_i|, |ynew_i|),
+ * step accepted when err <= 1.  PI step-size controller of DOPRI5 (HNW I,
+ * IV.2: h_new = h 0.9 err^-0.17 err_old^0.04, 0.2 <= h_new/h <= 10, no
+ * growth right after a rejection); inside a dead band 0.11 <= err <= 0.445
+ * h is kept unchanged (no pow()).  Starting step: HNW I, II.4, unless
+ * h_init is given.  f is never evaluated beyond t_end; a step that would
+ * end within 1% of t_end is stretched to land on it.
+ * Special cases: t_end == *t returns WHEELSET_OK without calling f.  A
+ * non-finite error estimate or new state rejects the step and shrinks h by 5,
+ * as does f returning > 0 (a state outside its domain).  f returning > 0 at
+ * the initial point (nothing to retry) is WHEELSET_ECALLBACK.
+ * Accuracy: global error roughly proportional to the tolerances; meant for
+ * tolerances >= 1e-8 (below that an 8th-order method is far cheaper).
+ *
+ * On return *t and y hold the last accepted point, also on failure (except
+ * WHEELSET_EINVAL, which writes nothing); stats (may be NULL) is written on
+ * every return except WHEELSET_EINVAL.  work: wheelset_rk45_work_len(n)
+ * doubles.
+ * Errors: WHEELSET_EINVAL (NULL f, t, y or work, n == 0, non-finite *t, t_end
+ * or y, rtol or atol <= 0 or NaN, h_init/h_min/h_max < 0 or non-finite,
+ * h_min > h_max > 0); WHEELSET_ECALLBACK (f returned < 0, or f failed or gave
+ * a non-finite value at the initial point); WHEELSET_ESTEP (a step rejected
+ * at h_min, h below the resolution of t, or 150 consecutive rejections, <= 900
+ * calls of f); WHEELSET_EMAXSTEPS (max_steps step attempts). */
+WHEELSET_API int wheelset_rk45(wheelset_rhs f, void *user, size_t n, double *t, double t_end,
+                               double *y, const wheelset_rk45_opts *opts, double *work,
+                               wheelset_rk45_stats *stats);
+
+/* Stepping interface of the same method.  The state lives in caller memory
+ * of wheelset_rk45_work_len(n) doubles (an array of doubles only, layout
+ * private); f and user are passed on every call, so the state can be copied
+ * with memcpy and several states can share one f.
+ *
+ * wheelset_rk45_init: starts at (t0, y0) towards t_end (f is never called
+ * beyond it); evaluates f(t0, y0) and, unless opts->h_init > 0, one probe for
+ * the starting step (no call when t_end == t0).  state_len is the caller's
+ * length in doubles.  Errors: WHEELSET_EINVAL as wheelset_rk45 or state_len
+ * < wheelset_rk45_work_len(n); WHEELSET_ECALLBACK (f failed or non-finite at
+ * t0).  After an error the state is unusable (other calls give EINVAL). */
+WHEELSET_API int wheelset_rk45_init(wheelset_rhs f, void *user, size_t n, double t0,
+                                    const double *y0, double t_end,
+                                    const wheelset_rk45_opts *opts, double *state,
+                                    size_t state_len);
+
+/* One accepted step (rejected trials included); on success the new point is
+ * written to *t and y (each may be NULL).  At t_end it returns WHEELSET_OK
+ * without work.  Errors: EINVAL (NULL f, state not initialised),
+ * ECALLBACK, ESTEP, EMAXSTEPS as wheelset_rk45; then the state keeps the
+ * last accepted point (wheelset_rk45_get) and *t, y are untouched. */
+WHEELSET_API int wheelset_rk45_step(wheelset_rhs f, void *user, double *state, double *t,
+                                    double *y);
+
+/* The current point (*t, y; each may be NULL) and the statistics (may be
+ * NULL) of a state.  EINVAL when state is not initialised. */
+WHEELSET_API int wheelset_rk45_get(const double *state, double *t, double *y,
+                                   wheelset_rk45_stats *stats);
+
+/* Dense output: y at any t of the last accepted step (closed interval),
+ * from Shampine's free 4th-order continuous extension of the DP5 pair
+ * (Math. Comp. 46 (1986) 135-150, as in Hairer's DOPRI5); exact at both
+ * ends.  Before the first step only t = the current t is allowed.  No call
+ * of f.  Errors: EINVAL (NULL, non-finite t, t outside the last step, state
+ * not initialised), EDOMAIN (the interpolant overflows). */
+WHEELSET_API int wheelset_rk45_dense(const double *state, double t, double *y);
+
+/* Event function: *g = g(t, y); return 0, non-zero stops the search with
+ * WHEELSET_ECALLBACK. */
+typedef int (*wheelset_event)(double t, const double *y, double *g, void *user);
+
+/* Event location in the last accepted step: the first root of g(t, y(t)),
+ * y the dense output, in (t_after, t_step_end] (t_after before the step
+ * means its start), crossing in the given direction (> 0: g rising from < 0,
+ * < 0: falling from > 0, 0: both).  g is sampled at 8 equal subintervals of
+ * the step, so two sign changes more than h/8 apart are both found; the root
+ * is refined on the interpolant (Illinois with bisection safeguard) to
+ * 1e-13 |h| + 4 eps |t|.  The reported t_root lies on the far side of the
+ * sign change (g(t_root) == 0 or has the new sign), so calling again with
+ * t_after = t_root finds the next root, and a root on a step end is reported
+ * once: a zero of g exactly at the start of the searched interval is not a
+ * new event.  On success *found = 1, *t_root and y_root (n doubles) are set,
+ * or *found = 0 and they are untouched.  The state's scratch space is
+ * written (hence not const); the integration is not affected.
+ * Errors: EINVAL (NULL, non-finite t_after, state not initialised),
+ * ECALLBACK (g returned non-zero or a non-finite value), EDOMAIN (the
+ * interpolant overflows). */
+WHEELSET_API int wheelset_rk45_event(double *state, wheelset_event g, void *user,
+                                     int direction, double t_after, int *found,
+                                     double *t_root, double *y_root);
 
 /* ------------------------------------------------------ beyond the thesis */
 
-/* @@BEYOND@@ */
+/* The full nonlinear system is conservative (ERRATA, "First integral"; the
+ * thesis leaves this open, 3.1.4).  Amplitudes A are yaw amplitudes [rad]:
+ * the orbit through (psi, theta) = (A, 0); a negative A names the same orbit
+ * as |A|.  See wheelset(3) for methods and measured accuracy. */
+
+/* The exact first integral of X and Z [1]:
+ *   I = cos(theta)/W - (l + k h^2/B)(1/(cos psi W) - 1)
+ *       + (l/h)(atan(1/h) - atan(cos psi W/h)),   B = 1 + h^2,
+ * normalised so that I(0, 0) = 1; orbits are its level sets.
+ * Errors: EINVAL (NULL, non-finite, non-physical m), EDOMAIN (|psi| >= pi/2,
+ * |h tan psi| >= 1). */
+WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double theta, double *I);
+
+/* Exact period T [s] of the hunting orbit through (A, 0), by quadrature of
+ * the ERRATA integral on the invariant (independent of the integrators),
+ * relative accuracy about 1e-15.  A = 0 gives 2 pi/omega; T(-A) = T(A);
+ * V < 0 gives the same T as |V|.  Errors: EINVAL (NULL, non-finite A,
+ * non-physical m), EDOMAIN (V = 0: no motion; |A| > wheelset_max_amplitude:
+ * the orbit is not closed inside the physical region; T overflows),
+ * ENOCONV (the quadrature did not settle). */
+WHEELSET_API int wheelset_period(const wheelset_model *m, double A, double *T);
+
+/* Kinematic wavelength lambda(A) = v T(A) [m] of the geometry, independent
+ * of v (v = 0 allowed); A = 0 gives the linear (Lorant) wavelength
+ * 2 pi d-hat sqrt(R-hat/(h d)).  Errors: EINVAL as
+ * wheelset_model_from_geometry or for NULL/non-finite A; EDOMAIN and ENOCONV
+ * as wheelset_period. */
+WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda);
+
+/* Largest yaw amplitude A_max [rad] whose orbit through (A, 0) is closed
+ * (below the separatrix through the saddles psi_3,4, where they exist, and
+ * inside |h tan psi| < 1) and satisfies the apex (3.1.6) and base-circle
+ * (3.1.8) conditions; its orbit touches the boundary of the physical region.
+ * wheelset_period succeeds at A_max and returns EDOMAIN above it.  Depends on
+ * h, k, l only.  Errors: EINVAL (NULL, non-physical m). */
+WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
+
+/* Equivalent conicity gamma_e [1] of the model: the rolling-radius difference
+ * over twice the lateral displacement at zero yaw, (r_l - r_r)/(2 y), in the
+ * limit y -> 0, from the contact solver's closed forms:
+ *   gamma_e = h d/((1 + h^2) d-hat - R h),  d-hat = d - r sin alpha
+ * (tan alpha when r = 0 and R h/d is neglected).  Errors: EINVAL as
+ * wheelset_model_from_geometry or NULL gamma_e; EDOMAIN when the denominator
+ * vanishes. */
+WHEELSET_API int wheelset_equivalent_conicity(const wheelset_geometry *g, double *gamma_e);
+
+/* Kinematic conicity gamma_kin(A) [1] = 4 pi^2 R-hat d-hat/lambda(A)^2, the
+ * conicity that makes Klingel's lambda = 2 pi sqrt(R-hat d-hat/gamma) exact
+ * at yaw amplitude A [rad]; R-hat = R - h d-hat, d-hat = d - r sin alpha,
+ * lambda of wheelset_wavelength.  gamma_kin(0) = h d/d-hat.
+ * Errors as wheelset_wavelength. */
+WHEELSET_API int wheelset_kinematic_conicity(const wheelset_geometry *g, double A, double *gamma_kin);
 
 #ifdef __cplusplus
 }
