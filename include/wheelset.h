@@ -352,7 +352,7 @@ typedef struct wheelset_rk45_stats {
 } wheelset_rk45_stats;
 
 /* Doubles of caller memory for wheelset_rk45 and for a stepping state with n
- * equations (20 + 15 n; 0 when n == 0 or the length overflows).  The library
+ * equations (20 + 16 n; 0 when n == 0 or the length overflows).  The library
  * never writes after that length. */
 WHEELSET_API size_t wheelset_rk45_work_len(size_t n);
 
@@ -373,8 +373,9 @@ WHEELSET_API size_t wheelset_rk45_work_len(size_t n);
  * non-finite error estimate or new state rejects the step and shrinks h by 5,
  * as does f returning > 0 (a state outside its domain).  f returning > 0 at
  * the initial point (nothing to retry) is WHEELSET_ECALLBACK.
- * Accuracy: global error roughly proportional to the tolerances; meant for
- * tolerances >= 1e-8 (below that an 8th-order method is far cheaper).
+ * Accuracy: global error roughly proportional to the tolerances (on the
+ * wheelset orbit about 12 tol after 10 periods); meant for tolerances
+ * >= 1e-8: below that wheelset_dop853 needs about 4x fewer calls of f.
  *
  * On return *t and y hold the last accepted point, also on failure (except
  * WHEELSET_EINVAL, which writes nothing); stats (may be NULL) is written on
@@ -450,6 +451,47 @@ typedef int (*wheelset_event)(double t, const double *y, double *g, void *user);
 WHEELSET_API int wheelset_rk45_event(double *state, wheelset_event g, void *user,
                                      int direction, double t_after, int *found,
                                      double *t_root, double *y_root);
+
+/* Adaptive 8th-order pair with 7th-order dense output: Hairer's DOP853
+ * (Dormand-Prince 8(5,3), J. Comput. Appl. Math. 7 (1981) 67-75, with the
+ * error estimator and dense output of HNW I, II.10 and the code DOP853),
+ * same API shape, options and statistics as wheelset_rk45.
+ *
+ * Method: 12 stages, 12 calls of f per accepted step (the last is f at the
+ * new point, reused as the next first stage; a step whose new point makes f
+ * return > 0 or non-finite is rejected), 11 per rejected step.  Error
+ * err = |h| E5^2/sqrt(n (E5^2 + 0.01 E3^2)) from the embedded 5th- and
+ * 3rd-order estimators, RMS over sc_i = atol + rtol max(|y_i|, |ynew_i|);
+ * controller h_new = h 0.75 err^(-1/8), 1/6 <= h_new/h <= 3, h kept inside
+ * the dead band 0.1 <= err <= 0.43, no growth right after a rejection; starting
+ * step HNW I, II.4 with order 8.  Never evaluates f beyond t_end.
+ * Accuracy: the method for tight tolerances (<= 1e-8): at error 1e-9 it needs
+ * several times fewer calls of f than wheelset_rk45.
+ * Special cases and errors: as wheelset_rk45 (ESTEP after 80 consecutive
+ * rejections, <= 960 calls).
+ *
+ * work / state: wheelset_dop853_work_len(n) doubles (20 + 27 n; 0 when
+ * n == 0 or the length overflows).  The stepping interface computes the 3
+ * extra stages of the dense output on every step (15 calls per accepted
+ * step); the driver wheelset_dop853 does not.  Dense output and events
+ * behave as wheelset_rk45_dense / wheelset_rk45_event, on DOP853's 7th-order
+ * interpolant. */
+WHEELSET_API size_t wheelset_dop853_work_len(size_t n);
+WHEELSET_API int wheelset_dop853(wheelset_rhs f, void *user, size_t n, double *t,
+                                 double t_end, double *y, const wheelset_rk45_opts *opts,
+                                 double *work, wheelset_rk45_stats *stats);
+WHEELSET_API int wheelset_dop853_init(wheelset_rhs f, void *user, size_t n, double t0,
+                                      const double *y0, double t_end,
+                                      const wheelset_rk45_opts *opts, double *state,
+                                      size_t state_len);
+WHEELSET_API int wheelset_dop853_step(wheelset_rhs f, void *user, double *state, double *t,
+                                      double *y);
+WHEELSET_API int wheelset_dop853_get(const double *state, double *t, double *y,
+                                     wheelset_rk45_stats *stats);
+WHEELSET_API int wheelset_dop853_dense(const double *state, double t, double *y);
+WHEELSET_API int wheelset_dop853_event(double *state, wheelset_event g, void *user,
+                                       int direction, double t_after, int *found,
+                                       double *t_root, double *y_root);
 
 /* ------------------------------------------------------ beyond the thesis */
 

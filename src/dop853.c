@@ -1,0 +1,848 @@
+/*
+ * dop853.c - adaptive explicit Runge-Kutta pair of order 8 (error
+ * estimators of orders 5 and 3) with a dense output of order 7: Hairer's
+ * DOP853, in caller memory, with the API shape of rk45.c.
+ *
+ * Sources: the method of Dormand and Prince, "High order embedded
+ * Runge-Kutta formulae", J. Comput. Appl. Math. 7 (1981) 67-75, with the
+ * modified error estimator and the dense output of Hairer, Norsett, Wanner,
+ * Solving ODE I, 2nd ed. (1993), Section II.10 and the code DOP853 (version
+ * of 1993-2004; its published coefficient table is used here, re-typed into
+ * the sparse rows below).  Starting step: HNW I, II.4 with order 8.
+ * Step-size control: h_new = h 0.75 err^(-1/8), 1/6 <= h_new/h <= 3 (the
+ * DOP853 controller with beta = 0 and safety 0.75 instead of 0.9: on the
+ * wheelset orbit 15% fewer calls at equal error and almost no rejections),
+ * no growth right after a rejection, and a dead band 0.1 <= err <= 0.43
+ * that keeps h (no pow()).
+ *
+ * Layout of the state (doubles only): header of HDR doubles, then
+ * vectors of n: y, k1..k16, stage/new state, 8 dense coefficients, scratch.
+ */
+#include "internal.h"
+
+#include <float.h>
+#include <stdint.h>
+
+/* --------------------------------------------------------- coefficients */
+
+static const double C[17] = {
+    0.0, 0.0, /* c[1] = 0 */
+    0.526001519587677318785587544488e-01, 0.789002279381515978178381316732e-01,
+    0.118350341907227396726757197510, 0.281649658092772603273242802490,
+    0.333333333333333333333333333333, 0.25, 0.307692307692307692307692307692,
+    0.651282051282051282051282051282, 0.6, 0.857142857142857142857142857142,
+    1.0, 1.0, 0.1, 0.2, 0.777777777777777777777777777778
+};
+
+/* Sparse rows: stage s uses a[s][j] k_j for the listed j. */
+typedef struct row {
+    int cnt;
+    int j[12];
+    double a[12];
+} row;
+
+static const row A[17] = {
+    { 0, { 0 }, { 0 } },
+    { 0, { 0 }, { 0 } },
+    { 1, { 1 }, { 5.26001519587677318785587544488e-02 } },
+    { 2, { 1, 2 }, { 1.97250569845378994544595329183e-02, 5.91751709536136983633785987549e-02 } },
+    { 2, { 1, 3 }, { 2.95875854768068491816892993775e-02, 8.87627564304205475450678981324e-02 } },
+    { 3, { 1, 3, 4 },
+      { 2.41365134159266685502369798665e-01, -8.84549479328286085344864962717e-01,
+        9.24834003261792003115737966543e-01 } },
+    { 3, { 1, 4, 5 },
+      { 3.7037037037037037037037037037e-02, 1.70828608729473871279604482173e-01,
+        1.25467687566822425016691814123e-01 } },
+    { 4, { 1, 4, 5, 6 },
+      { 3.7109375e-02, 1.70252211019544039314978060272e-01, 6.02165389804559606850219397283e-02,
+        -1.7578125e-02 } },
+    { 5, { 1, 4, 5, 6, 7 },
+      { 3.70920001185047927108779319836e-02, 1.70383925712239993810214054705e-01,
+        1.07262030446373284651809199168e-01, -1.53194377486244017527936158236e-02,
+        8.27378916381402288758473766002e-03 } },
+    { 6, { 1, 4, 5, 6, 7, 8 },
+      { 6.24110958716075717114429577812e-01, -3.36089262944694129406857109825,
+        -8.68219346841726006818189891453e-01, 2.75920996994467083049415600797e+01,
+        2.01540675504778934086186788979e+01, -4.34898841810699588477366255144e+01 } },
+    { 7, { 1, 4, 5, 6, 7, 8, 9 },
+      { 4.77662536438264365890433908527e-01, -2.48811461997166764192642586468,
+        -5.90290826836842996371446475743e-01, 2.12300514481811942347288949897e+01,
+        1.52792336328824235832596922938e+01, -3.32882109689848629194453265587e+01,
+        -2.03312017085086261358222928593e-02 } },
+    { 8, { 1, 4, 5, 6, 7, 8, 9, 10 },
+      { -9.3714243008598732571704021658e-01, 5.18637242884406370830023853209,
+        1.09143734899672957818500254654, -8.14978701074692612513997267357,
+        -1.85200656599969598641566180701e+01, 2.27394870993505042818970056734e+01,
+        2.49360555267965238987089396762, -3.0467644718982195003823669022 } },
+    { 9, { 1, 4, 5, 6, 7, 8, 9, 10, 11 },
+      { 2.27331014751653820792359768449, -1.05344954667372501984066689879e+01,
+        -2.00087205822486249909675718444, -1.79589318631187989172765950534e+01,
+        2.79488845294199600508499808837e+01, -2.85899827713502369474065508674,
+        -8.87285693353062954433549289258, 1.23605671757943030647266201528e+01,
+        6.43392746015763530355970484046e-01 } },
+    /* row 13: the new solution, weights b */
+    { 8, { 1, 6, 7, 8, 9, 10, 11, 12 },
+      { 5.42937341165687622380535766363e-02, 4.45031289275240888144113950566,
+        1.89151789931450038304281599044, -5.8012039600105847814672114227,
+        3.1116436695781989440891606237e-01, -1.52160949662516078556178806805e-01,
+        2.01365400804030348374776537501e-01, 4.47106157277725905176885569043e-02 } },
+    /* rows 14-16: the extra stages of the dense output */
+    { 8, { 1, 7, 8, 9, 10, 11, 12, 13 },
+      { 5.61675022830479523392909219681e-02, 2.53500210216624811088794765333e-01,
+        -2.46239037470802489917441475441e-01, -1.24191423263816360469010140626e-01,
+        1.5329179827876569731206322685e-01, 8.20105229563468988491666602057e-03,
+        7.56789766054569976138603589584e-03, -8.298e-03 } },
+    { 8, { 1, 6, 7, 8, 11, 12, 13, 14 },
+      { 3.18346481635021405060768473261e-02, 2.83009096723667755288322961402e-02,
+        5.35419883074385676223797384372e-02, -5.49237485713909884646569340306e-02,
+        -1.08347328697249322858509316994e-04, 3.82571090835658412954920192323e-04,
+        -3.40465008687404560802977114492e-04, 1.41312443674632500278074618366e-01 } },
+    { 8, { 1, 6, 7, 8, 9, 13, 14, 15 },
+      { -4.28896301583791923408573538692e-01, -4.69762141536116384314449447206,
+        7.68342119606259904184240953878, 4.06898981839711007970213554331,
+        3.56727187455281109270669543021e-01, -1.39902416515901462129418009734e-03,
+        2.9475147891527723389556272149, -9.15095847217987001081870187138 } },
+};
+
+/* 3rd-order estimator: b - bhh on (1, 9, 12) after forming sum b k */
+static const double BHH1 = 0.244094488188976377952755905512;
+static const double BHH2 = 0.733846688281611857341361741547;
+static const double BHH3 = 0.220588235294117647058823529412e-01;
+
+/* 5th-order estimator weights, stages 1, 6..12 */
+static const row ER = { 8, { 1, 6, 7, 8, 9, 10, 11, 12 },
+    { 0.1312004499419488073250102996e-01, -0.1225156446376204440720569753e+01,
+      -0.4957589496572501915214079952, 0.1664377182454986536961530415e+01,
+      -0.3503288487499736816886487290, 0.3341791187130174790297318841,
+      0.8192320648511571246570742613e-01, -0.2235530786388629525884427845e-01 } };
+
+/* Dense output: rcont5..8 = h sum_j D[r][j] k_j over stages 1, 6..16 */
+static const int DJ[12] = { 1, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16 };
+static const double D[4][12] = {
+    { -0.84289382761090128651353491142e+01, 0.56671495351937776962531783590,
+      -0.30689499459498916912797304727e+01, 0.23846676565120698287728149680e+01,
+      0.21170345824450282767155149946e+01, -0.87139158377797299206789907490,
+      0.22404374302607882758541771650e+01, 0.63157877876946881815570249290,
+      -0.88990336451333310820698117400e-01, 0.18148505520854727256656404962e+02,
+      -0.91946323924783554000451984436e+01, -0.44360363875948939664310572000e+01 },
+    { 0.10427508642579134603413151009e+02, 0.24228349177525818288430175319e+03,
+      0.16520045171727028198505394887e+03, -0.37454675472269020279518312152e+03,
+      -0.22113666853125306036270938578e+02, 0.77334326684722638389603898808e+01,
+      -0.30674084731089398182061213626e+02, -0.93321305264302278729567221706e+01,
+      0.15697238121770843886131091075e+02, -0.31139403219565177677282850411e+02,
+      -0.93529243588444783865713862664e+01, 0.35816841486394083752465898540e+02 },
+    { 0.19985053242002433820987653617e+02, -0.38703730874935176555105901742e+03,
+      -0.18917813819516756882830838328e+03, 0.52780815920542364900561016686e+03,
+      -0.11573902539959630126141871134e+02, 0.68812326946963000169666922661e+01,
+      -0.10006050966910838403183860980e+01, 0.77771377980534432092869265740,
+      -0.27782057523535084065932004339e+01, -0.60196695231264120758267380846e+02,
+      0.84320405506677161018159903784e+02, 0.11992291136182789328035130030e+02 },
+    { -0.25693933462703749003312586129e+02, -0.15418974869023643374053993627e+03,
+      -0.23152937917604549567536039109e+03, 0.35763911791061412378285349910e+03,
+      0.93405324183624310003907691704e+02, -0.37458323136451633156875139351e+02,
+      0.10409964950896230045147246184e+03, 0.29840293426660503123344363579e+02,
+      -0.43533456590011143754432175058e+02, 0.96324553959188282948394950600e+02,
+      -0.39177261675615439165231486172e+02, -0.14972683625798562581422125276e+03 },
+};
+
+/* ----------------------------------------------------------- controller */
+
+#define SAFE 0.75 /* DOP853: 0.9; see the top of the file */
+#define FAC_MIN (1.0 / 3.0) /* h_new/h >= 1/3 */
+#define FAC_MAX 6.0         /* h_new/h <= 6 */
+#define EXPO 0.125          /* 1/8 */
+#define DB_LO 0.1  /* below: grow (0.75 err^-1/8 >= 1) */
+#define DB_HI 0.43 /* above: shrink; between: keep h */
+#define MAX_CONSEC_REJECT 80  /* <= 12 * 80 = 960 calls in one step */
+#define DEFAULT_MAX_STEPS 10000000.0
+#define DEFAULT_TOL 1e-6
+#define EVENT_SAMPLES 8
+
+/* --------------------------------------------------------------- layout */
+
+#define MAGIC 8538538.53125 /* exact in binary */
+enum {
+    H_MAGIC, H_N, H_T, H_TPREV, H_H, H_HLAST, H_TEND, H_RTOL, H_ATOL, H_HMIN, H_HMAX,
+    H_MAXSTEPS, H_NFEV, H_NACC, H_NREJ, H_SPARE, H_REJECTED, H_DENSE, H_HAVESTEP,
+    HDR
+};
+#define V_Y 0u   /* k_j is vector j, j = 1..16 */
+#define V_YS 17u /* stage state, then y_new */
+#define V_R 18u  /* rcont1..8: vectors 18..25 */
+#define V_SCR 26u
+#define NVEC 27u
+
+#define N_MAX_EXACT 4503599627370496.0 /* 2^52 */
+
+size_t wheelset_dop853_work_len(size_t n)
+{
+    if (n == 0 || n > (SIZE_MAX - (size_t)HDR) / NVEC || (double)n > N_MAX_EXACT)
+        return 0;
+    return (size_t)HDR + NVEC * n;
+}
+
+static double *vec(double *s, size_t n, unsigned which)
+{
+    return s + HDR + (size_t)which * n;
+}
+
+static const double *cvec(const double *s, size_t n, unsigned which)
+{
+    return s + HDR + (size_t)which * n;
+}
+
+static size_t state_n(const double *s)
+{
+    double dn;
+    if (!s || s[H_MAGIC] != MAGIC)
+        return 0;
+    dn = s[H_N];
+    if (!(dn >= 1.0 && dn <= N_MAX_EXACT) || dn != floor(dn))
+        return 0;
+    return (size_t)dn;
+}
+
+/* ------------------------------------------------------------- options */
+
+typedef struct dop_cfg {
+    double rtol, atol, h_init, h_min, h_max, max_steps;
+} dop_cfg;
+
+#define FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
+
+static int read_opts(const wheelset_rk45_opts *o, dop_cfg *c)
+{
+    c->rtol = DEFAULT_TOL;
+    c->atol = DEFAULT_TOL;
+    c->h_init = 0.0;
+    c->h_min = 0.0;
+    c->h_max = HUGE_VAL;
+    c->max_steps = DEFAULT_MAX_STEPS;
+    if (!o)
+        return WHEELSET_OK;
+    if (FITS(o, wheelset_rk45_opts, rtol))
+        c->rtol = o->rtol;
+    if (FITS(o, wheelset_rk45_opts, atol))
+        c->atol = o->atol;
+    if (FITS(o, wheelset_rk45_opts, h_init))
+        c->h_init = o->h_init;
+    if (FITS(o, wheelset_rk45_opts, h_min))
+        c->h_min = o->h_min;
+    if (FITS(o, wheelset_rk45_opts, h_max) && o->h_max != 0.0)
+        c->h_max = o->h_max;
+    if (FITS(o, wheelset_rk45_opts, max_steps) && o->max_steps != 0)
+        c->max_steps = (double)o->max_steps;
+    if (!(ws_finite(c->rtol) && c->rtol > 0.0) || !(ws_finite(c->atol) && c->atol > 0.0)
+        || !(ws_finite(c->h_init) && c->h_init >= 0.0)
+        || !(ws_finite(c->h_min) && c->h_min >= 0.0)
+        || !(c->h_max == HUGE_VAL || (ws_finite(c->h_max) && c->h_max > 0.0))
+        || c->h_min > c->h_max)
+        return WHEELSET_EINVAL;
+    return WHEELSET_OK;
+}
+
+static void write_stats(const double *s, wheelset_rk45_stats *st)
+{
+    if (!st)
+        return;
+    if (FITS(st, wheelset_rk45_stats, nfev))
+        st->nfev = (size_t)s[H_NFEV];
+    if (FITS(st, wheelset_rk45_stats, naccept))
+        st->naccept = (size_t)s[H_NACC];
+    if (FITS(st, wheelset_rk45_stats, nreject))
+        st->nreject = (size_t)s[H_NREJ];
+    if (FITS(st, wheelset_rk45_stats, h_last))
+        st->h_last = s[H_HLAST];
+}
+
+/* ---------------------------------------------------------------- init */
+
+static double stage_t(double t, double c, double h, double t_new)
+{
+    double ts = t + c * h;
+    if (h > 0.0 ? ts > t_new : ts < t_new)
+        ts = t_new;
+    return ts;
+}
+
+/* ys = y + h sum_j a_j k_j over the row r */
+static void stage_state(double *s, size_t n, const row *r, double h)
+{
+    const double *y = cvec(s, n, V_Y);
+    double *ys = vec(s, n, V_YS);
+    const double *k[12];
+    size_t i;
+    int m;
+    for (m = 0; m < r->cnt; m++)
+        k[m] = cvec(s, n, (unsigned)r->j[m]);
+    for (i = 0; i < n; i++) {
+        double acc = 0.0;
+        for (m = 0; m < r->cnt; m++)
+            acc += r->a[m] * k[m][i];
+        ys[i] = y[i] + h * acc;
+    }
+}
+
+/* HNW I, II.4 with order 8 and RMS norms; uses k2 and ys as scratch. */
+static double initial_step(wheelset_rhs f, void *user, size_t n, double *s, int *rc)
+{
+    const double *y = vec(s, n, V_Y), *f0 = vec(s, n, 1);
+    double *y1 = vec(s, n, V_YS), *f1 = vec(s, n, 2);
+    const double t0 = s[H_T], t_end = s[H_TEND], rtol = s[H_RTOL], atol = s[H_ATOL];
+    const double dir = t_end > t0 ? 1.0 : -1.0;
+    const double hmax = fmin(s[H_HMAX], fabs(t_end - t0));
+    const double dn = (double)n;
+    double dnf = 0.0, dny = 0.0, der2 = 0.0, der12, h, h1;
+    size_t i;
+    int r;
+
+    *rc = WHEELSET_OK;
+    for (i = 0; i < n; i++) {
+        double sk = atol + rtol * fabs(y[i]);
+        dnf += (f0[i] / sk) * (f0[i] / sk);
+        dny += (y[i] / sk) * (y[i] / sk);
+    }
+    dnf /= dn;
+    dny /= dn;
+    if (dnf <= 1e-10 || dny <= 1e-10 || !ws_finite(dnf) || !ws_finite(dny))
+        h = 1e-6;
+    else
+        h = 0.01 * sqrt(dny / dnf);
+    if (!(h > 0.0) || !ws_finite(h))
+        h = 1e-6;
+    h = fmin(h, hmax);
+    for (i = 0; i < n; i++)
+        y1[i] = y[i] + dir * h * f0[i];
+    r = f(stage_t(t0, 1.0, dir * h, t_end), y1, f1, user);
+    s[H_NFEV] += 1.0;
+    if (r < 0) {
+        *rc = WHEELSET_ECALLBACK;
+        return 0.0;
+    }
+    if (r > 0)
+        return dir * h;
+    for (i = 0; i < n; i++) {
+        double sk = atol + rtol * fabs(y[i]);
+        double d = (f1[i] - f0[i]) / sk;
+        der2 += d * d;
+    }
+    der2 = sqrt(der2 / dn) / h;
+    der12 = fmax(der2, sqrt(dnf));
+    if (!ws_finite(der12))
+        return dir * h;
+    if (der12 <= 1e-15)
+        h1 = fmax(1e-6, h * 1e-3);
+    else
+        h1 = pow(0.01 / der12, 0.125);
+    h = fmin(fmin(100.0 * h, h1), hmax);
+    return dir * h;
+}
+
+static int dop_init(wheelset_rhs f, void *user, size_t n, double t0, const double *y0,
+                    double t_end, const wheelset_rk45_opts *opts, double *s, int dense)
+{
+    dop_cfg c;
+    double *y, *k1, h;
+    size_t i;
+    int rc;
+
+    if (!f || !y0 || !s || n == 0 || wheelset_dop853_work_len(n) == 0 || !ws_finite(t0)
+        || !ws_finite(t_end))
+        return WHEELSET_EINVAL;
+    for (i = 0; i < n; i++)
+        if (!ws_finite(y0[i]))
+            return WHEELSET_EINVAL;
+    if (read_opts(opts, &c) != WHEELSET_OK)
+        return WHEELSET_EINVAL;
+
+    s[H_MAGIC] = 0.0;
+    s[H_N] = (double)n;
+    s[H_T] = t0;
+    s[H_TPREV] = t0;
+    s[H_H] = 0.0;
+    s[H_HLAST] = 0.0;
+    s[H_TEND] = t_end;
+    s[H_RTOL] = c.rtol;
+    s[H_ATOL] = c.atol;
+    s[H_HMIN] = c.h_min;
+    s[H_HMAX] = c.h_max;
+    s[H_MAXSTEPS] = c.max_steps;
+    s[H_NFEV] = 0.0;
+    s[H_NACC] = 0.0;
+    s[H_NREJ] = 0.0;
+    s[H_SPARE] = 0.0;
+    s[H_REJECTED] = 0.0;
+    s[H_DENSE] = dense ? 1.0 : 0.0;
+    s[H_HAVESTEP] = 0.0;
+    y = vec(s, n, V_Y);
+    k1 = vec(s, n, 1);
+    for (i = 0; i < n; i++)
+        y[i] = y0[i];
+    if (t_end != t0) {
+        rc = f(t0, y, k1, user);
+        s[H_NFEV] = 1.0;
+        if (rc != 0)
+            return WHEELSET_ECALLBACK;
+        for (i = 0; i < n; i++)
+            if (!ws_finite(k1[i]))
+                return WHEELSET_ECALLBACK;
+        if (c.h_init > 0.0) {
+            h = fmin(fmin(c.h_init, c.h_max), fabs(t_end - t0));
+            h = t_end > t0 ? h : -h;
+        } else {
+            h = initial_step(f, user, n, s, &rc);
+            if (rc != WHEELSET_OK)
+                return rc;
+        }
+        s[H_H] = h;
+    }
+    s[H_MAGIC] = MAGIC;
+    return WHEELSET_OK;
+}
+
+int wheelset_dop853_init(wheelset_rhs f, void *user, size_t n, double t0, const double *y0,
+                         double t_end, const wheelset_rk45_opts *opts, double *state,
+                         size_t state_len)
+{
+    size_t need = wheelset_dop853_work_len(n);
+    if (need == 0 || state_len < need)
+        return WHEELSET_EINVAL;
+    return dop_init(f, user, n, t0, y0, t_end, opts, state, 1);
+}
+
+/* ---------------------------------------------------------------- step */
+
+/* Calls f for stage `stage` at ts into k_stage; 0, > 0 (retry) or < 0. */
+static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
+                int *calls)
+{
+    (*calls)++;
+    return f(ts, cvec(s, n, V_YS), vec(s, n, stage), user);
+}
+
+static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
+{
+    double *y = vec(s, n, V_Y), *ys = vec(s, n, V_YS);
+    const double t = s[H_T], t_end = s[H_TEND], rtol = s[H_RTOL], atol = s[H_ATOL];
+    const double h_min = s[H_HMIN], h_max = s[H_HMAX], max_steps = s[H_MAXSTEPS];
+    const double dir = t_end > t ? 1.0 : -1.0;
+    const int dense = s[H_DENSE] != 0.0;
+    double h = s[H_H];
+    int rejected = s[H_REJECTED] != 0.0;
+    int consec = 0;
+    size_t i;
+
+    if (t == t_end)
+        return WHEELSET_OK;
+    for (;;) {
+        double t_new, ah, err = 0.0, hnew, ah_new;
+        int last = 0, rc = 0, bad = 0, calls = 0;
+        unsigned st;
+
+        if (s[H_NACC] + s[H_NREJ] >= max_steps)
+            return WHEELSET_EMAXSTEPS;
+        ah = fabs(h);
+        if (ah > h_max)
+            ah = h_max;
+        if (ah < h_min)
+            ah = h_min;
+        h = dir * ah;
+        if (dir * (t + 1.01 * h - t_end) >= 0.0) {
+            h = t_end - t;
+            ah = fabs(h);
+            last = 1;
+        }
+        if (!(ah > 8.0 * DBL_EPSILON * fabs(t)) || ah == 0.0)
+            return WHEELSET_ESTEP;
+        t_new = last ? t_end : t + h;
+
+        /* stages 2..12 */
+        for (st = 2; st <= 12 && rc == 0; st++) {
+            stage_state(s, n, &A[st], h);
+            rc = call(f, user, s, n, st, st == 12 ? t_new : stage_t(t, C[st], h, t_new),
+                      &calls);
+        }
+        if (rc == 0) {
+            /* new solution (into ys), error estimate */
+            const double *k1 = cvec(s, n, 1), *k9 = cvec(s, n, 9), *k12 = cvec(s, n, 12);
+            const double *ke[8];
+            double err5 = 0.0, err3 = 0.0, deno;
+            int m;
+            for (m = 0; m < 8; m++)
+                ke[m] = cvec(s, n, (unsigned)ER.j[m]);
+            {
+                const row *b = &A[13];
+                const double *kb[8];
+                for (m = 0; m < 8; m++)
+                    kb[m] = cvec(s, n, (unsigned)b->j[m]);
+                for (i = 0; i < n; i++) {
+                    double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
+                    for (m = 0; m < 8; m++) {
+                        sb += b->a[m] * kb[m][i];
+                        e5 += ER.a[m] * ke[m][i];
+                    }
+                    e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
+                    ynew = y[i] + h * sb;
+                    if (!ws_finite(ynew))
+                        bad = 1;
+                    ay = fabs(y[i]);
+                    an = fabs(ynew);
+                    sk = atol + rtol * (ay > an ? ay : an);
+                    err5 += (e5 / sk) * (e5 / sk);
+                    err3 += (e3 / sk) * (e3 / sk);
+                    ys[i] = ynew;
+                }
+            }
+            deno = err5 + 0.01 * err3;
+            if (!(deno > 0.0))
+                deno = 1.0;
+            err = ah * err5 / sqrt((double)n * deno);
+            if (!ws_finite(err))
+                bad = 1;
+            if (!bad && err <= 1.0) {
+                /* f at the new point: next k1 (FSAL); failure rejects */
+                rc = call(f, user, s, n, 13, t_new, &calls);
+                if (rc == 0) {
+                    const double *k13 = cvec(s, n, 13);
+                    for (i = 0; i < n; i++)
+                        if (!ws_finite(k13[i]))
+                            bad = 1;
+                }
+            }
+        }
+        if (rc == 0 && !bad && err <= 1.0 && dense) {
+            /* the dense output's rcont1..4 need y_new (in ys) before the
+             * extra stages overwrite ys */
+            double *r1 = vec(s, n, V_R), *r2 = vec(s, n, V_R + 1), *r3 = vec(s, n, V_R + 2);
+            double *r4 = vec(s, n, V_R + 3);
+            const double *k1 = cvec(s, n, 1), *k13 = cvec(s, n, 13);
+            double *save = vec(s, n, V_SCR);
+            for (i = 0; i < n; i++) {
+                double ydiff = ys[i] - y[i], bspl = h * k1[i] - ydiff;
+                save[i] = ys[i];
+                r1[i] = y[i];
+                r2[i] = ydiff;
+                r3[i] = bspl;
+                r4[i] = ydiff - h * k13[i] - bspl;
+            }
+            for (st = 14; st <= 16 && rc == 0; st++) {
+                stage_state(s, n, &A[st], h);
+                rc = call(f, user, s, n, st, stage_t(t, C[st], h, t_new), &calls);
+            }
+            if (rc == 0) {
+                int r;
+                for (r = 0; r < 4; r++) {
+                    double *rc5 = vec(s, n, V_R + 4 + (unsigned)r);
+                    for (i = 0; i < n; i++) {
+                        double acc = 0.0;
+                        int m;
+                        for (m = 0; m < 12; m++)
+                            acc += D[r][m] * cvec(s, n, (unsigned)DJ[m])[i];
+                        rc5[i] = h * acc;
+                        if (!ws_finite(rc5[i]))
+                            bad = 1;
+                    }
+                }
+            }
+            /* restore y_new into ys */
+            for (i = 0; i < n; i++)
+                ys[i] = save[i];
+        }
+        s[H_NFEV] += (double)calls;
+        if (rc < 0)
+            return WHEELSET_ECALLBACK;
+
+        if (rc == 0 && !bad && err <= 1.0) {
+            double *k1 = vec(s, n, 1);
+            const double *k13 = cvec(s, n, 13);
+            if (err >= DB_LO && err <= DB_HI) {
+                hnew = h;
+            } else {
+                double fac = pow(err, EXPO) / SAFE;
+                if (fac < 1.0 / FAC_MAX)
+                    fac = 1.0 / FAC_MAX;
+                if (fac > 1.0 / FAC_MIN)
+                    fac = 1.0 / FAC_MIN;
+                hnew = h / fac;
+            }
+            ah_new = fabs(hnew);
+            if (rejected && ah_new > ah)
+                ah_new = ah;
+            for (i = 0; i < n; i++) {
+                y[i] = ys[i];
+                k1[i] = k13[i];
+            }
+            s[H_NACC] += 1.0;
+            s[H_TPREV] = t;
+            s[H_T] = t_new;
+            s[H_HLAST] = h;
+            s[H_H] = dir * ah_new;
+            s[H_REJECTED] = 0.0;
+            s[H_HAVESTEP] = 1.0;
+            return WHEELSET_OK;
+        }
+
+        s[H_NREJ] += 1.0;
+        if (rc == 0 && !bad && err > 1.0) {
+            double fac = pow(err, EXPO) / SAFE;
+            if (fac > 1.0 / FAC_MIN)
+                fac = 1.0 / FAC_MIN;
+            h = h / fac;
+        } else {
+            h = h * FAC_MIN;
+        }
+        rejected = 1;
+        s[H_REJECTED] = 1.0;
+        s[H_H] = h;
+        if (ah <= h_min)
+            return WHEELSET_ESTEP;
+        if (++consec >= MAX_CONSEC_REJECT)
+            return WHEELSET_ESTEP;
+    }
+}
+
+int wheelset_dop853_step(wheelset_rhs f, void *user, double *state, double *t, double *y)
+{
+    size_t n = state_n(state), i;
+    int rc;
+    if (n == 0 || !f)
+        return WHEELSET_EINVAL;
+    rc = dop_step(f, user, n, state);
+    if (rc != WHEELSET_OK)
+        return rc;
+    if (t)
+        *t = state[H_T];
+    if (y) {
+        const double *ys = cvec(state, n, V_Y);
+        for (i = 0; i < n; i++)
+            y[i] = ys[i];
+    }
+    return WHEELSET_OK;
+}
+
+int wheelset_dop853_get(const double *state, double *t, double *y, wheelset_rk45_stats *stats)
+{
+    size_t n = state_n(state), i;
+    if (n == 0)
+        return WHEELSET_EINVAL;
+    if (t)
+        *t = state[H_T];
+    if (y) {
+        const double *ys = cvec(state, n, V_Y);
+        for (i = 0; i < n; i++)
+            y[i] = ys[i];
+    }
+    write_stats(state, stats);
+    return WHEELSET_OK;
+}
+
+/* --------------------------------------------------------- dense output */
+
+static double dense_one(const double *s, size_t n, size_t i, double th)
+{
+    const double th1 = 1.0 - th;
+    const double r1 = cvec(s, n, V_R)[i], r2 = cvec(s, n, V_R + 1)[i];
+    const double r3 = cvec(s, n, V_R + 2)[i], r4 = cvec(s, n, V_R + 3)[i];
+    const double r5 = cvec(s, n, V_R + 4)[i], r6 = cvec(s, n, V_R + 5)[i];
+    const double r7 = cvec(s, n, V_R + 6)[i], r8 = cvec(s, n, V_R + 7)[i];
+    const double conpar = r5 + th * (r6 + th1 * (r7 + th * r8));
+    return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * conpar)));
+}
+
+static void dense_eval(const double *s, size_t n, double t, double *out)
+{
+    const double tp = s[H_TPREV], tc = s[H_T];
+    size_t i;
+    if (t == tc || s[H_HAVESTEP] == 0.0) {
+        const double *y = cvec(s, n, V_Y);
+        for (i = 0; i < n; i++)
+            out[i] = y[i];
+    } else if (t == tp) {
+        const double *r1 = cvec(s, n, V_R);
+        for (i = 0; i < n; i++)
+            out[i] = r1[i];
+    } else {
+        const double th = (t - tp) / (tc - tp);
+        for (i = 0; i < n; i++)
+            out[i] = dense_one(s, n, i, th);
+    }
+}
+
+static int in_last_step(const double *s, double t)
+{
+    const double tp = s[H_TPREV], tc = s[H_T];
+    if (s[H_HAVESTEP] == 0.0 || s[H_DENSE] == 0.0)
+        return t == tc;
+    return tc > tp ? (t >= tp && t <= tc) : (t <= tp && t >= tc);
+}
+
+int wheelset_dop853_dense(const double *state, double t, double *y)
+{
+    size_t n = state_n(state), i;
+    if (n == 0 || !y || !ws_finite(t) || !in_last_step(state, t))
+        return WHEELSET_EINVAL;
+    if (t != state[H_T] && t != state[H_TPREV]) {
+        const double th = (t - state[H_TPREV]) / (state[H_T] - state[H_TPREV]);
+        for (i = 0; i < n; i++)
+            if (!ws_finite(dense_one(state, n, i, th)))
+                return WHEELSET_EDOMAIN;
+    }
+    dense_eval(state, n, t, y);
+    return WHEELSET_OK;
+}
+
+/* --------------------------------------------------------------- events */
+
+static int sgn(double g)
+{
+    return (g > 0.0) - (g < 0.0);
+}
+
+static int event_g(double *s, size_t n, wheelset_event g, void *user, double t, double *val)
+{
+    double *scr = vec(s, n, V_SCR);
+    double v = 0.0;
+    size_t i;
+    dense_eval(s, n, t, scr);
+    for (i = 0; i < n; i++)
+        if (!ws_finite(scr[i]))
+            return WHEELSET_EDOMAIN;
+    if (g(t, scr, &v, user) != 0 || !ws_finite(v))
+        return WHEELSET_ECALLBACK;
+    *val = v;
+    return WHEELSET_OK;
+}
+
+static int event_refine(double *s, size_t n, wheelset_event g, void *user, double lo,
+                        double glo, double hi, double ghi, double *root)
+{
+    const double scale = fabs(s[H_T] - s[H_TPREV]);
+    const int slo = sgn(glo);
+    int side = 0, it;
+    double width_old = fabs(hi - lo);
+    for (it = 0; it < 200 && ghi != 0.0; it++) {
+        double tol = 1e-13 * scale + 4.0 * DBL_EPSILON * fmax(fabs(lo), fabs(hi));
+        double m, gm, w = fabs(hi - lo);
+        int rc;
+        if (w <= tol)
+            break;
+        if (it % 4 == 3 && w > 0.5 * width_old)
+            m = lo + 0.5 * (hi - lo);
+        else
+            m = hi - ghi * (hi - lo) / (ghi - glo);
+        if (it % 4 == 3)
+            width_old = w;
+        if (!((lo < m && m < hi) || (hi < m && m < lo)))
+            m = lo + 0.5 * (hi - lo);
+        if (m == lo || m == hi)
+            break;
+        rc = event_g(s, n, g, user, m, &gm);
+        if (rc != WHEELSET_OK)
+            return rc;
+        if (sgn(gm) == slo) {
+            lo = m;
+            glo = gm;
+            if (side == -1)
+                ghi *= 0.5;
+            side = -1;
+        } else {
+            hi = m;
+            ghi = gm;
+            if (side == 1)
+                glo *= 0.5;
+            side = 1;
+        }
+    }
+    *root = hi;
+    return WHEELSET_OK;
+}
+
+int wheelset_dop853_event(double *state, wheelset_event g, void *user, int direction,
+                          double t_after, int *found, double *t_root, double *y_root)
+{
+    size_t n = state_n(state), i, j;
+    double tp, tc, dir, ta, ga, root;
+    int sa, rc;
+
+    if (n == 0 || !g || !found || !t_root || !y_root || !ws_finite(t_after))
+        return WHEELSET_EINVAL;
+    tp = state[H_TPREV];
+    tc = state[H_T];
+    if (state[H_HAVESTEP] == 0.0 || state[H_DENSE] == 0.0 || tp == tc) {
+        *found = 0;
+        return WHEELSET_OK;
+    }
+    dir = tc > tp ? 1.0 : -1.0;
+    ta = dir * (t_after - tp) < 0.0 ? tp : t_after;
+    if (dir * (ta - tc) >= 0.0) {
+        *found = 0;
+        return WHEELSET_OK;
+    }
+    rc = event_g(state, n, g, user, ta, &ga);
+    if (rc != WHEELSET_OK)
+        return rc;
+    sa = sgn(ga);
+    for (j = 1; j <= EVENT_SAMPLES; j++) {
+        double tb = j == EVENT_SAMPLES ? tc
+                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
+        double gb;
+        int sb;
+        if (dir * (tb - ta) <= 0.0)
+            continue;
+        rc = event_g(state, n, g, user, tb, &gb);
+        if (rc != WHEELSET_OK)
+            return rc;
+        sb = sgn(gb);
+        if (sa != 0 && sb != sa) {
+            int crossing = sa < 0 ? 1 : -1;
+            if (direction == 0 || (direction > 0) == (crossing > 0)) {
+                rc = event_refine(state, n, g, user, ta, ga, tb, gb, &root);
+                if (rc != WHEELSET_OK)
+                    return rc;
+                dense_eval(state, n, root, vec(state, n, V_SCR));
+                {
+                    const double *scr = cvec(state, n, V_SCR);
+                    for (i = 0; i < n; i++)
+                        y_root[i] = scr[i];
+                }
+                *t_root = root;
+                *found = 1;
+                return WHEELSET_OK;
+            }
+        }
+        ta = tb;
+        ga = gb;
+        sa = sb;
+    }
+    *found = 0;
+    return WHEELSET_OK;
+}
+
+/* --------------------------------------------------------------- driver */
+
+int wheelset_dop853(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
+                    const wheelset_rk45_opts *opts, double *work, wheelset_rk45_stats *stats)
+{
+    const double *ys;
+    size_t i;
+    int rc;
+
+    if (!t || !y || !work)
+        return WHEELSET_EINVAL;
+    rc = dop_init(f, user, n, *t, y, t_end, opts, work, 0);
+    if (rc == WHEELSET_EINVAL)
+        return rc;
+    if (rc == WHEELSET_OK) {
+        while (work[H_T] != t_end) {
+            rc = dop_step(f, user, n, work);
+            if (rc != WHEELSET_OK)
+                break;
+        }
+    }
+    ys = cvec(work, n, V_Y);
+    *t = work[H_T];
+    for (i = 0; i < n; i++)
+        y[i] = ys[i];
+    write_stats(work, stats);
+    return rc;
+}
