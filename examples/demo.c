@@ -4,7 +4,8 @@
  * head radius r = 0.3 m, d = 0.75 m (half distance of the rail axes), towed
  * at v = 30 m/s.  Prints the model, the linear hunting frequency and
  * wavelength (the model's, Lorant's, Klingel's), the third-order constants,
- * the first-order amplitude-dependent frequency beta and the physical region.
+ * the first-order amplitude-dependent frequency beta, the physical region, and
+ * the exact amplitude-dependent period and wavelength from the first integral.
  */
 #include <math.h>
 #include <stdio.h>
@@ -91,5 +92,35 @@ int main(void)
     }
     printf("  (for small h the pitch is limited to about h (1 - l) = %.6f mrad)\n",
            m.h * (1.0 - m.l) * 1e3);
+
+    {
+        static const double exact_mrad[] = { 1.0, 2.0, 5.0, 10.0, 20.0 };
+        double A_max, gamma_e, gamma_kin0;
+        check(wheelset_max_amplitude(&m, &A_max), "largest amplitude");
+        check(wheelset_equivalent_conicity(&g, &gamma_e), "equivalent conicity");
+        check(wheelset_kinematic_conicity(&g, 0.0, &gamma_kin0), "kinematic conicity");
+        printf("\nExact hunting (beyond the thesis: the first integral of docs/ERRATA.md)\n");
+        printf("  largest closed physical amplitude A_max = %.6f mrad\n", A_max * 1e3);
+        printf("  equivalent conicity (rolling-radius difference / 2y at zero yaw) = %.8f\n", gamma_e);
+        printf("  kinematic conicity at A -> 0 (4 pi^2 R-hat d-hat / lambda^2)     = %.8f\n",
+               gamma_kin0);
+        printf("  %10s  %14s  %14s  %14s  %12s  %12s  %12s\n", "A [mrad]", "lambda [m]",
+               "2pi/T [rad/s]", "beta [rad/s]", "beta err [%]", "omega err [%]", "gamma_kin");
+        for (i = 0; i <= sizeof exact_mrad / sizeof exact_mrad[0]; i++) {
+            double A = i < sizeof exact_mrad / sizeof exact_mrad[0] ? exact_mrad[i] * 1e-3 : A_max;
+            double T, lambda, beta, w, gk;
+            check(wheelset_period(&m, A, &T), "period");
+            check(wheelset_wavelength(&g, A, &lambda), "wavelength");
+            check(wheelset_kinematic_conicity(&g, A, &gk), "kinematic conicity");
+            w = two_pi / T;
+            printf("  %10.4f  %14.8f  %14.10f  ", A * 1e3, lambda, w);
+            if (wheelset_beta(&c, A, &beta) == WHEELSET_OK)
+                printf("%14.10f  %+12.3e  ", beta, 100.0 * (beta - w) / w);
+            else
+                printf("%14s  %12s  ", "(undefined)", "-");
+            printf("%+12.3e  %12.8f%s\n", 100.0 * (omega - w) / w, gk,
+                   i < sizeof exact_mrad / sizeof exact_mrad[0] ? "" : "  (A_max)");
+        }
+    }
     return 0;
 }

@@ -1,0 +1,25 @@
+# bench.mk - benchmark programs (issue: performance).  Never part of `make check`:
+# speed is measured here, not asserted.
+#   make bench       build bench/*.c (and bench/gsl/*.c when pkg-config finds gsl)
+#   make bench-run   run them, printing markdown tables
+BENCH_SRC := $(wildcard bench/*.c)
+BENCH_BIN := $(patsubst bench/%.c,$(BUILD)/bench/%,$(BENCH_SRC))
+GSL_LIBS  := $(shell pkg-config --libs gsl 2>/dev/null)
+ifneq ($(GSL_LIBS),)
+BENCH_BIN += $(BUILD)/bench/bench_gsl
+endif
+
+.PHONY: bench bench-run
+bench: $(BENCH_BIN)
+
+$(BUILD)/bench/%: bench/%.c bench/timing.h $(STATIC) include/wheelset.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Ibench $(TEST_CFLAGS) $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
+
+$(BUILD)/bench/bench_gsl: bench/gsl/bench_gsl.c bench/timing.h $(STATIC) include/wheelset.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Ibench $(shell pkg-config --cflags gsl) $(TEST_CFLAGS) $< $(STATIC) $(GSL_LIBS) -lm $(LDFLAGS_EXTRA) -o $@
+
+bench-run: bench
+	@if [ -z "$(GSL_LIBS)" ]; then echo "(libgsl-dev not found: the GSL comparison is skipped)"; echo; fi
+	@for b in $(BENCH_BIN); do echo "## $$(basename $$b)"; echo; ./$$b || exit 1; echo; done
