@@ -510,7 +510,8 @@ WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double 
 
 /* Exact period T [s] of the hunting orbit through (A, 0), by quadrature of
  * the ERRATA integral on the invariant (independent of the integrators),
- * relative accuracy about 1e-15.  A = 0 gives 2 pi/omega; T(-A) = T(A);
+ * relative error below 2e-14 (measured; 5e-16 on typical wheelsets) for
+ * 1e-20 <= |A| <= A_max.  A = 0 gives 2 pi/omega; T(-A) = T(A);
  * V < 0 gives the same T as |V|.  Errors: EINVAL (NULL, non-finite A,
  * non-physical m), EDOMAIN (V = 0: no motion; |A| > wheelset_max_amplitude:
  * the orbit is not closed inside the physical region; T overflows),
