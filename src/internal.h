@@ -11,15 +11,31 @@
 #include "wheelset.h"
 
 #include <math.h>
+#include <stdint.h>
 
 /* pi/2 rounded down to a double: |psi| >= WS_PI_2 is outside the Euler chart. */
 #define WS_PI_2 1.57079632679489661923
 
-/* 1 when x is neither NaN nor infinite (C99 isfinite, spelled out so that it
- * survives any -ffinite-math-only a user might add). */
+/* 1 when x is neither NaN nor infinite.  Tested on the exponent bits: it
+ * raises no floating-point exception (x - x would raise invalid for Inf,
+ * an ordered comparison for NaN) and survives -ffinite-math-only. */
 static inline int ws_finite(double x)
 {
-    return x - x == 0.0;
+    union { double d; uint64_t u; } v;
+    v.d = x;
+    return ((v.u >> 52) & 0x7ffu) != 0x7ffu;
+}
+
+/* log(DBL_MAX) and log(DBL_MIN): exp beyond them overflows or underflows,
+ * and libm would set errno (ERANGE), which the library promises not to. */
+#define WS_LOG_DBL_MAX 709.782712893384
+#define WS_LOG_DBL_MIN (-708.3964185322641)
+
+/* e^x for x <= WS_LOG_DBL_MAX (the caller checks), 0 below DBL_MIN: the
+ * same value up to the subnormal range, without touching errno. */
+static inline double ws_exp(double x)
+{
+    return x < WS_LOG_DBL_MIN ? 0.0 : exp(x);
 }
 
 static inline int ws_all_finite(const double *x, int n)

@@ -24,7 +24,7 @@ static double ws_q(double s)
         }
         return sum;
     }
-    return (1.0 - exp(s) * (1.0 - s)) / (s * s);
+    return (1.0 - ws_exp(s) * (1.0 - s)) / (s * s);
 }
 
 /*
@@ -41,21 +41,25 @@ static int ws_potential(const wheelset_cubic *c, double psi, double *U)
 {
     double p2 = psi * psi;
     double s = c->nu * p2;
-    double e1 = s == 0.0 ? 1.0 : expm1(s) / s;
-    double u = 0.5 * p2 * (c->omega2 * e1 + c->mu * p2 * ws_q(s));
+    double e1, u;
+    if (!ws_finite(p2) || s > WS_LOG_DBL_MAX)
+        return WHEELSET_EDOMAIN; /* e^s overflows */
+    e1 = s == 0.0 ? 1.0 : expm1(s) / s;
+    u = 0.5 * p2 * (c->omega2 * e1 + c->mu * p2 * ws_q(s));
     if (!ws_finite(u))
         return WHEELSET_EDOMAIN;
     *U = u;
     return WHEELSET_OK;
 }
 
-/* e^(sign * nu psi^2), EDOMAIN on overflow. */
+/* e^(sign * nu psi^2), EDOMAIN on overflow (checked before exp is called,
+ * so that libm never sets errno). */
 static int ws_weight(const wheelset_cubic *c, double psi, double sign, double *w)
 {
-    double e = exp(sign * c->nu * psi * psi);
-    if (!ws_finite(e))
+    double x = sign * c->nu * psi * psi;
+    if (!(x <= WS_LOG_DBL_MAX))
         return WHEELSET_EDOMAIN;
-    *w = e;
+    *w = ws_exp(x);
     return WHEELSET_OK;
 }
 

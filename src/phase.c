@@ -113,6 +113,15 @@ int wheelset_saddles(const wheelset_model *m, double psi[2], int *count)
         return WHEELSET_OK;
     }
     ps = acos(c);
+    {
+        /* cos psi_s can be below cos(WS_PI_2) (k ~ 1e31): the rounded psi_s
+         * is then not a state of the chart, so there is no saddle to report */
+        double cp, sp, cW2;
+        if (ws_psi_check(m, ps, &cp, &sp, &cW2) != WHEELSET_OK) {
+            *count = 0;
+            return WHEELSET_OK;
+        }
+    }
     psi[0] = -ps;
     psi[1] = ps;
     *count = 2;
