@@ -1,0 +1,46 @@
+# mk/figures.mk - the thesis' figures reproduced from the library, and the
+# command-line tool wheelset(1).
+#
+#   make figures              regenerate docs/figures/*.svg (examples/figures.c;
+#                             deterministic: the same bytes on every run)
+#   make check-cli            tests/test_cli.sh: the tool's output formats and
+#                             error messages, its man page (mandoc -Tlint), and
+#                             make figures run twice (bit for bit) into temporary
+#                             directories, each SVG well-formed (xmllint --noout);
+#                             warns when docs/figures is out of date (part of
+#                             `make check`)
+#   make check-figures-current   fail unless docs/figures is what make figures writes
+#
+# Plain `make` builds the tool $(BUILD)/wheelset (added to `all` below).
+
+WHEELSET_TOOL := $(BUILD)/wheelset
+FIGURES_BIN   := $(BUILD)/examples/figures
+FIGURES_DIR   ?= docs/figures
+XMLLINT       ?= xmllint
+
+all: $(WHEELSET_TOOL)
+
+$(WHEELSET_TOOL): tools/wheelset.c $(STATIC) include/wheelset.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(TEST_CFLAGS) $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
+
+# An explicit rule: figures has a second source (the SVG writer), which the
+# Makefile's one-file pattern rule for examples does not know.
+$(FIGURES_BIN): examples/figures.c examples/svg.c examples/svg.h $(STATIC) include/wheelset.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Iexamples $(TEST_CFLAGS) examples/figures.c examples/svg.c $(STATIC) -lm \
+	    $(LDFLAGS_EXTRA) -o $@
+
+.PHONY: figures check-cli check-figures-current
+figures: $(FIGURES_BIN)
+	@mkdir -p $(FIGURES_DIR)
+	$(FIGURES_BIN) $(FIGURES_DIR)
+
+check-cli: $(WHEELSET_TOOL) $(FIGURES_BIN)
+	@MANDOC="$(MANDOC)" XMLLINT="$(XMLLINT)" sh tests/test_cli.sh $(WHEELSET_TOOL) $(FIGURES_BIN) $(FIGURES_DIR)
+
+check-figures-current: $(WHEELSET_TOOL) $(FIGURES_BIN)
+	@WHEELSET_FIGURES_STRICT=1 MANDOC="$(MANDOC)" XMLLINT="$(XMLLINT)" \
+	    sh tests/test_cli.sh $(WHEELSET_TOOL) $(FIGURES_BIN) $(FIGURES_DIR)
+
+CHECK_EXTRA += check-cli

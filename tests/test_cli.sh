@@ -1,0 +1,286 @@
+#!/bin/sh
+# test_cli.sh TOOL FIGURES [FIGDIR] - tests of the command-line tool wheelset(1)
+# and of `make figures`:
+#   - the output formats of wheelset analyze, orbit and sweep, --help, --version;
+#   - its error messages and exit codes (2 usage, 1 library error);
+#   - man/man1/wheelset.1 is mandoc -Tlint -Wwarning clean (when mandoc exists);
+#   - FIGURES run twice writes the same bytes, every SVG is well-formed XML
+#     (xmllint --noout, when it exists), and FIGDIR (docs/figures) is what it
+#     writes (a warning, or a failure with WHEELSET_FIGURES_STRICT=1).
+# Prints one line per failure and a summary "check-cli: N passed, M failed".
+tool=$1
+figures=$2
+figdir=${3:-docs/figures}
+MANDOC=${MANDOC:-mandoc}
+XMLLINT=${XMLLINT:-xmllint}
+if [ -z "$tool" ] || [ -z "$figures" ]; then
+    echo "usage: test_cli.sh TOOL FIGURES [FIGDIR]" >&2
+    exit 2
+fi
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/test_cli.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+passed=0
+failed=0
+
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "check-cli: FAIL: $*"; }
+
+# run ARGS... : runs the tool, stdout to $tmp/out, stderr to $tmp/err, status in $rc
+run() {
+    "$tool" "$@" >"$tmp/out" 2>"$tmp/err"
+    rc=$?
+}
+
+# expect_rc CODE DESCRIPTION
+expect_rc() {
+    if [ "$rc" -eq "$1" ]; then ok; else bad "$2: exit status $rc, expected $1 (stderr: $(head -n 2 "$tmp/err"))"; fi
+}
+
+# has FILE STRING DESCRIPTION: FILE contains the fixed string
+has() {
+    if grep -F -q -e "$2" "$1"; then ok; else bad "$3: no '$2' in $(basename "$1")"; fi
+}
+
+# usage_err EXPECTED-FIRST-LINE ARGS...: exit 2, nothing on stdout, that exact
+# first line on stderr and a hint on the second
+usage_err() {
+    msg=$1
+    shift
+    run "$@"
+    expect_rc 2 "wheelset $*"
+    if [ -s "$tmp/out" ]; then bad "wheelset $*: a usage error printed to stdout"; else ok; fi
+    first=$(sed -n 1p "$tmp/err")
+    if [ "$first" = "$msg" ]; then ok; else bad "wheelset $*: stderr '$first', expected '$msg'"; fi
+    if sed -n 2p "$tmp/err" | grep -q "^Try 'wheelset.*--help'\.$"; then ok; else bad "wheelset $*: no 'Try ... --help' hint"; fi
+}
+
+# lib_err EXPECTED-FIRST-LINE ARGS...: exit 1 with that message
+lib_err() {
+    msg=$1
+    shift
+    run "$@"
+    expect_rc 1 "wheelset $*"
+    first=$(sed -n 1p "$tmp/err")
+    if [ "$first" = "$msg" ]; then ok; else bad "wheelset $*: stderr '$first', expected '$msg'"; fi
+}
+
+# ------------------------------------------------------------ help, version
+run --help
+expect_rc 0 "wheelset --help"
+has "$tmp/out" "Usage: wheelset COMMAND [OPTIONS]" "--help"
+for c in analyze orbit sweep; do has "$tmp/out" "  $c " "--help lists $c"; done
+run --version
+expect_rc 0 "wheelset --version"
+if grep -Eq '^wheelset \(libwheelset\) [0-9]+\.[0-9]+\.[0-9]+$' "$tmp/out"; then ok; else bad "--version: '$(cat "$tmp/out")'"; fi
+run help
+expect_rc 0 "wheelset help"
+has "$tmp/out" "Usage: wheelset COMMAND [OPTIONS]" "help"
+for c in analyze orbit sweep; do
+    run "$c" --help
+    expect_rc 0 "wheelset $c --help"
+    cp "$tmp/out" "$tmp/help1"
+    if [ "$(sed -n 1p "$tmp/out")" = "Usage: wheelset $c [OPTIONS]" ]; then ok; else bad "$c --help: first line '$(sed -n 1p "$tmp/out")'"; fi
+    for o in --R= --alpha= --taper= --r= --d= --v= --help; do has "$tmp/out" "$o" "$c --help documents $o"; done
+    run help "$c"
+    expect_rc 0 "wheelset help $c"
+    if cmp -s "$tmp/out" "$tmp/help1"; then ok; else bad "wheelset help $c differs from wheelset $c --help"; fi
+    run "$c" -h
+    if cmp -s "$tmp/out" "$tmp/help1"; then ok; else bad "wheelset $c -h differs from --help"; fi
+done
+for o in --psi0= --theta0= --periods= --t-end= --dt= --rtol= --atol=; do
+    "$tool" orbit --help | grep -F -q -e "$o" && ok || bad "orbit --help does not document $o"
+done
+for o in --from= --to= --points=; do
+    "$tool" sweep --help | grep -F -q -e "$o" && ok || bad "sweep --help does not document $o"
+done
+
+# ------------------------------------------------------------ analyze
+run analyze
+expect_rc 0 "wheelset analyze"
+if [ -s "$tmp/err" ]; then bad "analyze wrote to stderr: $(head -n 1 "$tmp/err")"; else ok; fi
+# the sections of the report, in order
+sections="Geometry|Dimensionless model (2.3.27), (2.3.64)|Linear hunting (3.1.19)|Third-order oscillator|Amplitude-dependent frequency|Physical region|Exact hunting"
+got=$(grep -E '^[A-Z]' "$tmp/out" | sed 's/ psi.*//; s/, first-order.*//; s/ (apex.*//; s/ (beyond.*//' | tr '\n' '|' | sed 's/|$//')
+if [ "$got" = "$sections" ]; then ok; else bad "analyze sections: '$got'"; fi
+if sed -n 1p "$tmp/out" | grep -Eq '^libwheelset [0-9]+\.[0-9]+\.[0-9]+ - hunting of a rigid wheelset rolling without slip$'; then ok; else bad "analyze: first line"; fi
+has "$tmp/out" "  wheel base radius      R     = 0.4600 m" "analyze R"
+has "$tmp/out" "  conicity               h     = tan(alpha) = 0.025000 (1:40.00)" "analyze h"
+has "$tmp/out" "  speed                  v     = 30.00 m/s (108.0 km/h)" "analyze v"
+has "$tmp/out" "  k = R/(d h)                  = 24.5333333333" "analyze k"
+has "$tmp/out" "  l = r h/(d sqrt(1+h^2))      = 0.0099968765" "analyze l"
+has "$tmp/out" "  V = v h/d                    = 1.0000000000 1/s" "analyze V"
+has "$tmp/out" "  omega                        = 8.3270175416 rad/s = 1.3252860030 Hz" "analyze omega"
+has "$tmp/out" "  kinematic wavelength 2 pi v/omega = 22.636623 m" "analyze wavelength"
+has "$tmp/out" "  nu                           = -4.0700582157" "analyze nu (corrected field)"
+has "$tmp/out" "mu/omega^2 = 0.8642439777" "analyze mu (corrected field)"
+has "$tmp/out" "  largest closed physical amplitude A_max = 202.2827" "analyze A_max"
+has "$tmp/out" "(A_max)" "analyze exact table"
+n=$(grep -Ec '^ +[0-9]+\.[0-9]  +[0-9]+\.[0-9]{10}  +[0-9]+\.[0-9]{8}  +[-+][0-9]\.[0-9]{6}e[-+][0-9]+$' "$tmp/out")
+if [ "$n" -eq 4 ]; then ok; else bad "analyze: $n rows in the beta table, expected 4"; fi
+# another geometry: a 1:20 cone, 50 m/s
+run analyze --taper=20 --v 50
+expect_rc 0 "wheelset analyze --taper=20 --v 50"
+has "$tmp/out" "tan(alpha) = 0.050000 (1:20.00)" "analyze --taper=20"
+has "$tmp/out" "  speed                  v     = 50.00 m/s (180.0 km/h)" "analyze --v 50"
+run analyze --alpha=0.05 --R=0.5 --r=0 --d=0.7465
+expect_rc 0 "wheelset analyze --alpha=0.05 --R=0.5 --r=0 --d=0.7465"
+has "$tmp/out" "  rail-head radius       r     = 0.0000 m" "analyze --r=0"
+has "$tmp/out" "  l = r h/(d sqrt(1+h^2))      = 0.0000000000" "analyze l = 0"
+has "$tmp/out" "  half rail distance     d     = 0.7465 m" "analyze --d"
+
+# ------------------------------------------------------------ orbit
+header="t_s,x_m,phi_rad,psi_rad,theta_rad,y_m,z_m,chi_l_m,chi_r_m,xi_l_m,xi_r_m,gamma_l_rad,gamma_r_rad,phidelta_l_rad,phidelta_r_rad,flags,invariant"
+run orbit
+expect_rc 0 "wheelset orbit"
+if [ -s "$tmp/err" ]; then bad "orbit wrote to stderr: $(head -n 1 "$tmp/err")"; else ok; fi
+if [ "$(sed -n 1p "$tmp/out")" = "$header" ]; then ok; else bad "orbit header: '$(sed -n 1p "$tmp/out")'"; fi
+if [ "$(wc -l <"$tmp/out" | tr -d ' ')" -eq 202 ]; then ok; else bad "orbit: $(wc -l <"$tmp/out") lines, expected 202 (header + 201 rows)"; fi
+# every row: 17 numeric fields; flags 3 (inside the physical region); the
+# invariant constant to 1e-9; t increasing; x = v t
+awk -F, 'NR == 1 { next }
+    NF != 17 { print "row " NR ": " NF " fields"; bad = 1; next }
+    { for (i = 1; i <= 17; i++) if ($i !~ /^-?[0-9]+(\.[0-9]+)?(e[-+][0-9]+)?$/) { print "row " NR " field " i ": " $i; bad = 1 } }
+    $16 != 3 { print "row " NR ": flags " $16; bad = 1 }
+    NR == 2 { i0 = $17; if ($1 != 0 || $2 != 0 || $3 != 0 || $4 != 0.01 || $5 != 0) { print "first row: " $0; bad = 1 } }
+    NR > 2 && $1 <= t { print "row " NR ": t not increasing"; bad = 1 }
+    { t = $1; d = $17 - i0; if (d < 0) d = -d; if (d > 1e-9) { print "row " NR ": invariant drift " d; bad = 1 }
+      e = $2 - 30 * $1; if (e < 0) e = -e; if (e > 1e-6 * (1 + $2)) { print "row " NR ": x != v t"; bad = 1 } }
+    END { exit bad }' "$tmp/out" >"$tmp/awk" 2>&1 && ok || bad "orbit rows: $(head -n 3 "$tmp/awk")"
+# after two exact periods (theta0 = 0) the orbit is back at (psi0, 0)
+last=$(tail -n 1 "$tmp/out")
+echo "$last" | awk -F, '{ d = $4 - 0.01; if (d < 0) d = -d; e = $5; if (e < 0) e = -e; exit !(d < 1e-8 && e < 1e-8) }' && ok ||
+    bad "orbit: not closed after 2 periods: $last"
+run orbit --psi0 0.1 --t-end=1 --dt=0.25
+expect_rc 0 "wheelset orbit --psi0 0.1 --t-end=1 --dt=0.25"
+ts=$(sed 1d "$tmp/out" | cut -d, -f1 | tr '\n' ' ')
+if [ "$ts" = "0 0.25 0.5 0.75 1 " ]; then ok; else bad "orbit --dt=0.25: times '$ts'"; fi
+if sed -n 2p "$tmp/out" | grep -q '^0,0,0,0.1,0,0,'; then ok; else bad "orbit --psi0 0.1: first row $(sed -n 2p "$tmp/out")"; fi
+run orbit --theta0=0.005 --periods=0.5 --dt=0.01
+expect_rc 0 "wheelset orbit --theta0=0.005 --periods=0.5"
+if sed -n 2p "$tmp/out" | grep -q '^0,0,0,0.01,0.005,'; then ok; else bad "orbit --theta0: first row $(sed -n 2p "$tmp/out")"; fi
+
+# leaving the physical region is a warning (stderr, exit 0), not an error
+run orbit --psi0=0.3 --t-end=0.5 --dt=0.25
+expect_rc 0 "wheelset orbit --psi0=0.3"
+if [ "$(cat "$tmp/err")" = "wheelset orbit: warning: 2 of 3 rows lie outside the physical region (flags < 3); there the closed forms are only an analytic continuation" ]; then ok; else
+    bad "orbit --psi0=0.3: stderr '$(cat "$tmp/err")'"; fi
+
+# ------------------------------------------------------------ sweep
+sheader="amplitude_rad,wavelength_m,wavelength_beta_m,wavelength_linear_m,period_s,kinematic_conicity"
+run sweep
+expect_rc 0 "wheelset sweep"
+if [ "$(sed -n 1p "$tmp/out")" = "$sheader" ]; then ok; else bad "sweep header: '$(sed -n 1p "$tmp/out")'"; fi
+if [ "$(wc -l <"$tmp/out" | tr -d ' ')" -eq 22 ]; then ok; else bad "sweep: $(wc -l <"$tmp/out") lines, expected 22"; fi
+awk -F, 'NR == 1 { next }
+    NF != 6 { print "row " NR ": " NF " fields"; bad = 1; next }
+    NR == 2 && ($1 != 0 || $2 != $4 || $2 != $3) { print "A = 0 row: " $0; bad = 1 }
+    NR > 2 && ($1 <= a || $2 <= w) { print "row " NR ": not increasing: " $0; bad = 1 }
+    { a = $1; w = $2; e = $2 - 30 * $5; if (e < 0) e = -e; if (e > 1e-7 * $2) { print "row " NR ": wavelength != v T"; bad = 1 } }
+    END { d = a - 0.2022827099; if (d < 0) d = -d; if (d > 1e-8) { print "last amplitude " a ", expected A_max 0.2022827099"; bad = 1 }; exit bad }' \
+    "$tmp/out" >"$tmp/awk" 2>&1 && ok || bad "sweep rows: $(head -n 3 "$tmp/awk")"
+if sed -n 2p "$tmp/out" | grep -q '^0,22.63662329,22.63662329,22.63662329,0.7545541097,0.02525244558$'; then ok; else
+    bad "sweep: A = 0 row $(sed -n 2p "$tmp/out")"; fi
+cp "$tmp/out" "$tmp/sweep30"
+run sweep --points=5 --from 0.01 --to=0.1
+expect_rc 0 "wheelset sweep --points=5 --from 0.01 --to=0.1"
+a=$(sed 1d "$tmp/out" | cut -d, -f1 | tr '\n' ' ')
+if [ "$a" = "0.01 0.0325 0.055 0.0775 0.1 " ]; then ok; else bad "sweep amplitudes '$a'"; fi
+# the wavelength does not depend on v; the period does
+run sweep --v=15
+cut -d, -f1-4,6 "$tmp/out" >"$tmp/s15"
+cut -d, -f1-4,6 "$tmp/sweep30" >"$tmp/s30"
+if cmp -s "$tmp/s15" "$tmp/s30"; then ok; else bad "sweep: the wavelength changes with v"; fi
+run sweep --v=0 --points=2
+expect_rc 0 "wheelset sweep --v=0"
+if sed -n 2p "$tmp/out" | cut -d, -f5 | grep -q '^inf$'; then ok; else bad "sweep --v=0: period $(sed -n 2p "$tmp/out" | cut -d, -f5)"; fi
+
+# ------------------------------------------------------------ usage errors (exit 2)
+run
+expect_rc 2 "wheelset (no command)"
+has "$tmp/err" "Usage: wheelset COMMAND [OPTIONS]" "wheelset (no command) prints the usage"
+usage_err "wheelset: unknown command 'bogus'" bogus
+usage_err "wheelset: unknown command 'bogus'" help bogus
+usage_err "wheelset: unknown option '--R=1' (a command comes first)" --R=1
+usage_err "wheelset analyze: unknown option '--foo'" analyze --foo=1
+usage_err "wheelset analyze: unknown option '--foo'" analyze --foo
+usage_err "wheelset orbit: unknown option '--amplitude'" orbit --amplitude 0.1
+usage_err "wheelset analyze: unexpected argument 'extra'" analyze extra
+usage_err "wheelset analyze: unexpected argument '-x'" analyze -x
+usage_err "wheelset analyze: option '--R' needs a value" analyze --R
+usage_err "wheelset analyze: invalid value 'abc' for --R: expected a finite number" analyze --R=abc
+usage_err "wheelset analyze: invalid value '' for --R: expected a finite number" analyze --R=
+usage_err "wheelset analyze: invalid value '0.4x' for --R: expected a finite number" analyze --R 0.4x
+usage_err "wheelset analyze: invalid value 'nan' for --v: expected a finite number" analyze --v=nan
+usage_err "wheelset analyze: invalid value 'inf' for --d: expected a finite number" analyze --d=inf
+usage_err "wheelset analyze: invalid value '1e999' for --r: expected a finite number" analyze --r=1e999
+usage_err "wheelset analyze: invalid value '0' for --taper: must be > 0" analyze --taper=0
+usage_err "wheelset analyze: --alpha and --taper are mutually exclusive" analyze --alpha=0.05 --taper=20
+usage_err "wheelset orbit: invalid value '0' for --dt: must be > 0" orbit --dt=0
+usage_err "wheelset orbit: invalid value '-1' for --t-end: must be > 0" orbit --t-end=-1
+usage_err "wheelset orbit: --periods and --t-end are mutually exclusive" orbit --periods=1 --t-end=1
+usage_err "wheelset orbit: with --v=0 the wheelset does not move: give --t-end" orbit --v=0
+usage_err "wheelset orbit: --dt is too small for the duration (more than 10000000 rows)" orbit --t-end=1 --dt=1e-9
+usage_err "wheelset sweep: invalid value '1' for --points: expected a whole number from 2 to 10000000" sweep --points=1
+usage_err "wheelset sweep: invalid value '2.5' for --points: expected a whole number from 2 to 10000000" sweep --points=2.5
+usage_err "wheelset sweep: invalid value '-0.1' for --from: must be >= 0" sweep --from=-0.1
+usage_err "wheelset sweep: --to=0.3 rad exceeds the largest closed amplitude A_max = 0.202283 rad of this geometry" sweep --to=0.3
+usage_err "wheelset sweep: --to must not be smaller than --from" sweep --from=0.1 --to=0.05
+
+# ------------------------------------------------------------ library errors (exit 1)
+lib_err "wheelset analyze: geometry (R, alpha, r, d, v): invalid argument (NULL pointer, NaN/Inf or non-physical parameter)" analyze --R=-1
+lib_err "wheelset sweep: geometry (R, alpha, r, d, v): invalid argument (NULL pointer, NaN/Inf or non-physical parameter)" sweep --alpha=2
+lib_err "wheelset orbit: initial state (psi0, theta0): state or argument outside the model's domain" orbit --psi0=1.6 --t-end=1
+
+# ------------------------------------------------------------ man page
+man=man/man1/wheelset.1
+if [ ! -f "$man" ]; then
+    bad "$man is missing"
+elif command -v "$MANDOC" >/dev/null 2>&1; then
+    if "$MANDOC" -Tlint -Wwarning "$man" >"$tmp/lint" 2>&1; then ok; else bad "mandoc -Tlint -Wwarning $man: $(head -n 3 "$tmp/lint")"; fi
+    # every option of the tool is documented
+    for o in R alpha taper r d v psi0 theta0 periods t-end dt rtol atol from to points help version; do
+        pat=".It Fl \\-$(printf '%s' "$o" | sed 's/-/\\-/g')"
+        grep -F -q -e "$pat" "$man" && ok || bad "$man does not document --$o"
+    done
+else
+    echo "check-cli: SKIPPED: mandoc is not installed (apt-get install -y mandoc): man page not linted"
+fi
+
+# ------------------------------------------------------------ figures
+mkdir "$tmp/f1" "$tmp/f2"
+if "$figures" "$tmp/f1" >/dev/null && "$figures" "$tmp/f2" >/dev/null; then ok; else bad "figures failed"; fi
+nfig=$(ls "$tmp/f1" | grep -c '\.svg$')
+if [ "$nfig" -ge 18 ]; then ok; else bad "figures wrote $nfig SVG files, expected at least 18"; fi
+same=1
+for f in "$tmp/f1"/*.svg; do
+    b=$(basename "$f")
+    cmp -s "$f" "$tmp/f2/$b" || { bad "figures is not deterministic: $b differs between two runs"; same=0; }
+done
+[ $same -eq 1 ] && ok
+if command -v "$XMLLINT" >/dev/null 2>&1; then
+    for f in "$tmp/f1"/*.svg; do
+        if "$XMLLINT" --noout "$f" 2>"$tmp/xml"; then ok; else bad "xmllint --noout $(basename "$f"): $(head -n 2 "$tmp/xml")"; fi
+    done
+else
+    echo "check-cli: SKIPPED: xmllint is not installed (apt-get install -y libxml2-utils): SVGs not validated"
+fi
+# the committed figures are the generated ones
+stale=""
+for f in "$tmp/f1"/*.svg; do
+    b=$(basename "$f")
+    cmp -s "$f" "$figdir/$b" || stale="$stale $b"
+done
+for f in "$figdir"/*.svg; do
+    [ -f "$f" ] || continue
+    [ -f "$tmp/f1/$(basename "$f")" ] || stale="$stale $(basename "$f")(not generated)"
+done
+if [ -z "$stale" ]; then
+    ok
+elif [ "${WHEELSET_FIGURES_STRICT:-0}" = 1 ]; then
+    bad "$figdir is out of date (run make figures):$stale"
+else
+    echo "check-cli: WARNING: $figdir is out of date (run make figures):$stale"
+fi
+
+echo "check-cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

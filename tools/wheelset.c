@@ -1,0 +1,573 @@
+/* wheelset.c - command-line tool of libwheelset.
+ *
+ *   wheelset analyze [GEOMETRY]          hunting report (as make demo) for any geometry
+ *   wheelset orbit   [GEOMETRY] [...]    CSV of a trajectory and its contact quantities
+ *   wheelset sweep   [GEOMETRY] [...]    CSV of the wavelength against the amplitude
+ *   wheelset help [COMMAND], wheelset COMMAND --help, wheelset --version
+ *
+ * Options are --name=value or --name value.  Exit status: 0 success, 1 a
+ * library or I/O error (message with wheelset_strerror), 2 a usage error
+ * (message on stderr).  Output uses fixed number formats only.  See
+ * wheelset(1).
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "wheelset.h"
+
+#define TWO_PI 6.283185307179586
+
+/* ---------------------------------------------------------- options */
+
+enum opt_kind { OPT_REAL, OPT_POS, OPT_NONNEG, OPT_COUNT };
+
+typedef struct opt {
+    const char *name; /* without the leading "--" */
+    int kind;
+    double *val;
+    int seen;
+} opt;
+
+static const char *g_cmd = NULL; /* the subcommand, for messages */
+
+static void usage_error(const char *fmt, const char *a, const char *b)
+{
+    fputs("wheelset", stderr);
+    if (g_cmd != NULL) fprintf(stderr, " %s", g_cmd);
+    fputs(": ", stderr);
+    fprintf(stderr, fmt, a, b);
+    fputc('\n', stderr);
+    if (g_cmd != NULL) fprintf(stderr, "Try 'wheelset %s --help'.\n", g_cmd);
+    else fputs("Try 'wheelset --help'.\n", stderr);
+    exit(2);
+}
+
+static void lib_error(const char *what, int rc)
+{
+    fprintf(stderr, "wheelset %s: %s: %s\n", g_cmd != NULL ? g_cmd : "", what, wheelset_strerror(rc));
+    exit(1);
+}
+
+static double parse_value(const opt *o, const char *s)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(s, &end);
+    if (*s == '\0' || *end != '\0' || errno == ERANGE || !(v == v) || v > 1e308 || v < -1e308) {
+        char name[64];
+        snprintf(name, sizeof name, "--%s", o->name);
+        usage_error("invalid value '%s' for %s: expected a finite number", s, name);
+    }
+    if ((o->kind == OPT_POS && !(v > 0.0)) || (o->kind == OPT_NONNEG && !(v >= 0.0))) {
+        char name[64];
+        snprintf(name, sizeof name, "--%s", o->name);
+        usage_error(o->kind == OPT_POS ? "invalid value '%s' for %s: must be > 0"
+                                       : "invalid value '%s' for %s: must be >= 0",
+                    s, name);
+    }
+    if (o->kind == OPT_COUNT && (v != floor(v) || v < 2.0 || v > 1e7)) {
+        char name[64];
+        snprintf(name, sizeof name, "--%s", o->name);
+        usage_error("invalid value '%s' for %s: expected a whole number from 2 to 10000000", s, name);
+    }
+    return v;
+}
+
+/* Parses argv[0..argc) against opts; --help/-h calls help() and exits 0. */
+static void parse_options(int argc, char **argv, opt *opts, size_t nopts, void (*help)(FILE *))
+{
+    int i;
+    for (i = 0; i < argc; i++) {
+        const char *a = argv[i], *eq, *val;
+        size_t len, k;
+        opt *o = NULL;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            help(stdout);
+            exit(0);
+        }
+        if (strncmp(a, "--", 2) != 0 || a[2] == '\0') usage_error("unexpected argument '%s'%s", a, "");
+        eq = strchr(a, '=');
+        len = eq != NULL ? (size_t)(eq - a - 2) : strlen(a + 2);
+        for (k = 0; k < nopts; k++)
+            if (strlen(opts[k].name) == len && strncmp(opts[k].name, a + 2, len) == 0) o = &opts[k];
+        if (o == NULL) {
+            char name[80];
+            snprintf(name, sizeof name, "%.*s", (int)(len + 2 < 70 ? len + 2 : 70), a);
+            usage_error("unknown option '%s'%s", name, "");
+        }
+        if (eq != NULL) {
+            val = eq + 1;
+        } else {
+            if (i + 1 >= argc) usage_error("option '%s' needs a value%s", a, "");
+            val = argv[++i];
+        }
+        *o->val = parse_value(o, val);
+        o->seen = 1;
+    }
+}
+
+/* ---------------------------------------------------------- geometry */
+
+#define GEOMETRY_HELP \
+    "Geometry (SI units; the defaults are the standard wheelset):\n" \
+    "  --R=M        base-circle radius of the wheels [m] (0.46)\n" \
+    "  --alpha=RAD  half cone angle [rad] (atan(1/40))\n" \
+    "  --taper=N    cone slope 1:N, alpha = atan(1/N) (40); not with --alpha\n" \
+    "  --r=M        rail-head radius [m] (0.3)\n" \
+    "  --d=M        half distance of the rail axes [m] (0.75)\n" \
+    "  --v=M/S      towing speed [m/s] (30)\n" \
+    "  -h, --help   this help\n"
+
+typedef struct geom_opts {
+    double R, alpha, taper, r, d, v;
+} geom_opts;
+
+#define N_GEOM 6
+
+static void geom_defaults(geom_opts *g, opt *o)
+{
+    g->R = 0.46;
+    g->alpha = 0.0;
+    g->taper = 40.0;
+    g->r = 0.3;
+    g->d = 0.75;
+    g->v = 30.0;
+    o[0].name = "R";     o[0].kind = OPT_REAL; o[0].val = &g->R;
+    o[1].name = "alpha"; o[1].kind = OPT_REAL; o[1].val = &g->alpha;
+    o[2].name = "taper"; o[2].kind = OPT_POS;  o[2].val = &g->taper;
+    o[3].name = "r";     o[3].kind = OPT_REAL; o[3].val = &g->r;
+    o[4].name = "d";     o[4].kind = OPT_REAL; o[4].val = &g->d;
+    o[5].name = "v";     o[5].kind = OPT_REAL; o[5].val = &g->v;
+    o[0].seen = o[1].seen = o[2].seen = o[3].seen = o[4].seen = o[5].seen = 0;
+}
+
+/* The geometry and its model; a geometry the library rejects is exit 1. */
+static void geom_make(const geom_opts *go, const opt *o, wheelset_geometry *g, wheelset_model *m)
+{
+    int rc;
+    if (o[1].seen && o[2].seen) usage_error("--alpha and --taper are mutually exclusive%s%s", "", "");
+    g->R = go->R;
+    g->alpha = o[1].seen ? go->alpha : atan(1.0 / go->taper);
+    g->r = go->r;
+    g->d = go->d;
+    g->v = go->v;
+    rc = wheelset_model_from_geometry(g, m);
+    if (rc != WHEELSET_OK) lib_error("geometry (R, alpha, r, d, v)", rc);
+}
+
+/* ---------------------------------------------------------- analyze */
+
+static void help_analyze(FILE *f)
+{
+    fputs("Usage: wheelset analyze [OPTIONS]\n"
+          "Prints the hunting analysis of a wheelset: the dimensionless model, the\n"
+          "linear hunting frequency and wavelength (the model's, Lorant's, Klingel's),\n"
+          "the third-order oscillator, the first-order amplitude-dependent frequency,\n"
+          "the physical region and the exact amplitude-dependent period and wavelength.\n\n",
+          f);
+    fputs(GEOMETRY_HELP, f);
+}
+
+static int cmd_analyze(int argc, char **argv)
+{
+    opt o[N_GEOM];
+    geom_opts go;
+    wheelset_geometry g;
+    wheelset_model m;
+    wheelset_cubic c;
+    double omega, omega_k, omega_l, A_max;
+    static const double amps_mrad[] = { 1.0, 2.0, 5.0, 10.0 };
+    static const double yaws_mrad[] = { 0.0, 5.0, 10.0, 20.0, 50.0, 100.0 };
+    static const double exact_mrad[] = { 1.0, 2.0, 5.0, 10.0, 20.0 };
+    size_t i;
+    int rc;
+
+    geom_defaults(&go, o);
+    parse_options(argc, argv, o, N_GEOM, help_analyze);
+    geom_make(&go, o, &g, &m);
+    if ((rc = wheelset_omega(&m, &omega)) != WHEELSET_OK) lib_error("omega", rc);
+    if ((rc = wheelset_omega_klingel(&g, &omega_k)) != WHEELSET_OK) lib_error("Klingel", rc);
+    if ((rc = wheelset_omega_lorant(&g, &omega_l)) != WHEELSET_OK) lib_error("Lorant", rc);
+    if ((rc = wheelset_cubic_coeffs(&m, &c)) != WHEELSET_OK) lib_error("cubic coefficients", rc);
+    if ((rc = wheelset_max_amplitude(&m, &A_max)) != WHEELSET_OK) lib_error("largest amplitude", rc);
+
+    printf("libwheelset %d.%d.%d - hunting of a rigid wheelset rolling without slip\n\n",
+           wheelset_version() / 10000, wheelset_version() / 100 % 100, wheelset_version() % 100);
+    printf("Geometry\n");
+    printf("  wheel base radius      R     = %.4f m\n", g.R);
+    printf("  conicity               h     = tan(alpha) = %.6f (1:%.2f)\n", m.h, 1.0 / m.h);
+    printf("  rail-head radius       r     = %.4f m\n", g.r);
+    printf("  half rail distance     d     = %.4f m\n", g.d);
+    printf("  speed                  v     = %.2f m/s (%.1f km/h)\n\n", g.v, g.v * 3.6);
+    printf("Dimensionless model (2.3.27), (2.3.64)\n");
+    printf("  k = R/(d h)                  = %.10f\n", m.k);
+    printf("  l = r h/(d sqrt(1+h^2))      = %.10f\n", m.l);
+    printf("  V = v h/d                    = %.10f 1/s\n\n", m.V);
+    printf("Linear hunting (3.1.19)\n");
+    printf("  omega                        = %.10f rad/s = %.10f Hz\n", omega, omega / TWO_PI);
+    if (omega > 0.0) {
+        printf("  kinematic wavelength 2 pi v/omega = %.6f m\n", TWO_PI * fabs(g.v) / omega);
+        printf("  Lorant (1.2.3)               = %.10f rad/s (model - Lorant: %.2e %%)\n", omega_l,
+               100.0 * (omega - omega_l) / omega_l);
+        printf("  Klingel (1.2.2)              = %.10f rad/s, wavelength %.6f m\n", omega_k,
+               TWO_PI * fabs(g.v) / omega_k);
+        printf("  Klingel vs model             = %+.4f %% (Klingel ignores d/d-hat)\n\n",
+               100.0 * (omega_k - omega) / omega);
+    } else {
+        printf("  (v = 0: no motion, no frequency)\n\n");
+    }
+    printf("Third-order oscillator psi'' + omega^2 psi + mu psi^3 + nu psi psi'^2 = 0 (3.2.17)\n");
+    printf("  omega^2                      = %.10f 1/s^2\n", c.omega2);
+    if (c.omega2 > 0.0)
+        printf("  mu                           = %.10f 1/s^2 (mu/omega^2 = %.10f; thesis' printed field: -7/6 for small h)\n",
+               c.mu, c.mu / c.omega2);
+    else
+        printf("  mu                           = %.10f 1/s^2\n", c.mu);
+    printf("  nu                           = %.10f (thesis' printed field: -3 for small h)\n\n", c.nu);
+    printf("Amplitude-dependent frequency, first-order perturbation (3.3.105)\n");
+    printf("  %10s  %16s  %12s  %14s\n", "A [mrad]", "beta [rad/s]", "beta [Hz]", "beta/omega - 1");
+    for (i = 0; i < sizeof amps_mrad / sizeof amps_mrad[0]; i++) {
+        double beta, A = amps_mrad[i] * 1e-3;
+        printf("  %10.1f  ", amps_mrad[i]);
+        if (wheelset_beta(&c, A, &beta) == WHEELSET_OK)
+            printf("%16.10f  %12.8f  %+14.6e\n", beta, beta / TWO_PI, beta / omega - 1.0);
+        else
+            printf("%16s  %12s  %14s\n", "(undefined)", "-", "-");
+    }
+    printf("\nPhysical region (apex (3.1.6) and base-circle (3.1.8) conditions)\n");
+    printf("  %10s  %18s  %18s  %18s\n", "yaw [mrad]", "apex |theta| <", "base |theta| <", "largest pitch");
+    for (i = 0; i < sizeof yaws_mrad / sizeof yaws_mrad[0]; i++) {
+        double psi = yaws_mrad[i] * 1e-3, ta = HUGE_VAL, tb = HUGE_VAL, tmax;
+        int ra = wheelset_apex_curve(&m, psi, 1, &ta);
+        int rb = wheelset_base_curve(&m, psi, 1, &tb);
+        tmax = ta < tb ? ta : tb;
+        printf("  %10.1f  ", yaws_mrad[i]);
+        if (ra == WHEELSET_OK) printf("%13.6f mrad  ", ta * 1e3); else printf("%18s  ", "(no limit)");
+        if (rb == WHEELSET_OK) printf("%13.6f mrad  ", tb * 1e3); else printf("%18s  ", "(no limit)");
+        if (tmax < HUGE_VAL) printf("%13.6f mrad\n", tmax * 1e3); else printf("%18s\n", "-");
+    }
+    printf("  (for small h the pitch is limited to about h (1 - l) = %.6f mrad)\n", m.h * (1.0 - m.l) * 1e3);
+
+    printf("\nExact hunting (beyond the thesis: the first integral of docs/ERRATA.md)\n");
+    printf("  largest closed physical amplitude A_max = %.6f mrad\n", A_max * 1e3);
+    {
+        double ge, gk0;
+        if (wheelset_equivalent_conicity(&g, &ge) == WHEELSET_OK)
+            printf("  equivalent conicity (rolling-radius difference / 2y at zero yaw) = %.8f\n", ge);
+        if (wheelset_kinematic_conicity(&g, 0.0, &gk0) == WHEELSET_OK)
+            printf("  kinematic conicity at A -> 0 (4 pi^2 R-hat d-hat / lambda^2)     = %.8f\n", gk0);
+    }
+    printf("  %10s  %14s  %14s  %14s  %12s  %12s  %12s\n", "A [mrad]", "lambda [m]", "2pi/T [rad/s]",
+           "beta [rad/s]", "beta err [%]", "omega err [%]", "gamma_kin");
+    for (i = 0; i <= sizeof exact_mrad / sizeof exact_mrad[0]; i++) {
+        int last = i == sizeof exact_mrad / sizeof exact_mrad[0];
+        double A = last ? A_max : exact_mrad[i] * 1e-3, T, lambda, beta, w, gk;
+        if (!last && A > A_max) continue;
+        printf("  %10.4f  ", A * 1e3);
+        if (wheelset_wavelength(&g, A, &lambda) == WHEELSET_OK) printf("%14.8f  ", lambda);
+        else printf("%14s  ", "-");
+        if (wheelset_period(&m, A, &T) != WHEELSET_OK) {
+            printf("%14s  %14s  %12s  %12s  ", "-", "-", "-", "-");
+        } else {
+            w = TWO_PI / T;
+            printf("%14.10f  ", w);
+            if (wheelset_beta(&c, A, &beta) == WHEELSET_OK) printf("%14.10f  %+12.3e  ", beta, 100.0 * (beta - w) / w);
+            else printf("%14s  %12s  ", "(undefined)", "-");
+            printf("%+12.3e  ", 100.0 * (omega - w) / w);
+        }
+        if (wheelset_kinematic_conicity(&g, A, &gk) == WHEELSET_OK) printf("%12.8f", gk);
+        else printf("%12s", "-");
+        printf("%s\n", last ? "  (A_max)" : "");
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------- orbit */
+
+static void help_orbit(FILE *f)
+{
+    fputs("Usage: wheelset orbit [OPTIONS]\n"
+          "Integrates the full nonlinear equations of motion (wheelset_rk45 on\n"
+          "wheelset_rhs_Y) from (psi, theta) = (psi0, theta0), x = phi = 0, and prints\n"
+          "CSV with a header line, one row every --dt seconds:\n"
+          "  t_s,x_m,phi_rad,psi_rad,theta_rad,y_m,z_m,chi_l_m,chi_r_m,xi_l_m,xi_r_m,\n"
+          "  gamma_l_rad,gamma_r_rad,phidelta_l_rad,phidelta_r_rad,flags,invariant\n"
+          "(lengths in metres; flags: 1 apex condition, 2 base-circle condition hold).\n\n"
+          "Orbit:\n"
+          "  --psi0=RAD     initial yaw [rad] (0.01)\n"
+          "  --theta0=RAD   initial pitch [rad] (0)\n"
+          "  --periods=P    duration in hunting periods (2): exact periods when\n"
+          "                 theta0 = 0 and the orbit is closed, else 2 pi/omega\n"
+          "  --t-end=S      duration [s] instead of --periods\n"
+          "  --dt=S         output interval [s] (duration/200)\n"
+          "  --rtol=X       relative tolerance of the integrator (1e-10)\n"
+          "  --atol=X       absolute tolerance of the integrator (1e-12)\n",
+          f);
+    fputs(GEOMETRY_HELP, f);
+}
+
+static int cmd_orbit(int argc, char **argv)
+{
+    enum { NO = N_GEOM + 7 };
+    opt o[NO];
+    geom_opts go;
+    wheelset_geometry g;
+    wheelset_model m;
+    double psi0 = 0.01, theta0 = 0.0, periods = 2.0, t_end = 0.0, dt = 0.0, rtol = 1e-10, atol = 1e-12;
+    double y[4], t = 0.0, *state, omega, T;
+    wheelset_rk45_opts ro;
+    size_t len, i, n, outside = 0;
+    int rc;
+
+    geom_defaults(&go, o);
+    o[N_GEOM + 0].name = "psi0";    o[N_GEOM + 0].kind = OPT_REAL; o[N_GEOM + 0].val = &psi0;
+    o[N_GEOM + 1].name = "theta0";  o[N_GEOM + 1].kind = OPT_REAL; o[N_GEOM + 1].val = &theta0;
+    o[N_GEOM + 2].name = "periods"; o[N_GEOM + 2].kind = OPT_POS;  o[N_GEOM + 2].val = &periods;
+    o[N_GEOM + 3].name = "t-end";   o[N_GEOM + 3].kind = OPT_POS;  o[N_GEOM + 3].val = &t_end;
+    o[N_GEOM + 4].name = "dt";      o[N_GEOM + 4].kind = OPT_POS;  o[N_GEOM + 4].val = &dt;
+    o[N_GEOM + 5].name = "rtol";    o[N_GEOM + 5].kind = OPT_POS;  o[N_GEOM + 5].val = &rtol;
+    o[N_GEOM + 6].name = "atol";    o[N_GEOM + 6].kind = OPT_POS;  o[N_GEOM + 6].val = &atol;
+    for (i = N_GEOM; i < NO; i++) o[i].seen = 0;
+    parse_options(argc, argv, o, NO, help_orbit);
+    if (o[N_GEOM + 2].seen && o[N_GEOM + 3].seen) usage_error("--periods and --t-end are mutually exclusive%s%s", "", "");
+    geom_make(&go, o, &g, &m);
+    if (!o[N_GEOM + 3].seen) {
+        if ((rc = wheelset_omega(&m, &omega)) != WHEELSET_OK) lib_error("omega", rc);
+        if (!(omega > 0.0)) usage_error("with --v=0 the wheelset does not move: give --t-end%s%s", "", "");
+        if (theta0 == 0.0 && wheelset_period(&m, psi0, &T) == WHEELSET_OK) t_end = periods * T;
+        else t_end = periods * TWO_PI / omega;
+    }
+    if (!o[N_GEOM + 4].seen) dt = t_end / 200.0;
+    if (t_end / dt > 1e7) usage_error("--dt is too small for the duration (more than 10000000 rows)%s%s", "", "");
+    n = (size_t)floor(t_end / dt * (1.0 + 1e-12));
+
+    memset(&ro, 0, sizeof ro);
+    ro.size = sizeof ro;
+    ro.rtol = rtol;
+    ro.atol = atol;
+    len = wheelset_rk45_work_len(4);
+    state = malloc(sizeof(double) * len);
+    if (state == NULL) {
+        fprintf(stderr, "wheelset orbit: out of memory\n");
+        return 1;
+    }
+    y[0] = 0.0;
+    y[1] = 0.0;
+    y[2] = psi0;
+    y[3] = theta0;
+    {
+        double dq[4];
+        rc = wheelset_field_Y(&m, y, dq);
+        if (rc != WHEELSET_OK) lib_error("initial state (psi0, theta0)", rc);
+    }
+    rc = wheelset_rk45_init(wheelset_rhs_Y, &m, 4, 0.0, y, t_end, &ro, state, len);
+    if (rc != WHEELSET_OK) lib_error("integrator", rc);
+    printf("t_s,x_m,phi_rad,psi_rad,theta_rad,y_m,z_m,chi_l_m,chi_r_m,xi_l_m,xi_r_m,"
+           "gamma_l_rad,gamma_r_rad,phidelta_l_rad,phidelta_r_rad,flags,invariant\n");
+    for (i = 0; i <= n; i++) {
+        double ti = (double)i * dt, q[4], I;
+        wheelset_contact c;
+        if (ti > t_end) ti = t_end;
+        while (t < ti) {
+            rc = wheelset_rk45_step(wheelset_rhs_Y, &m, state, &t, NULL);
+            if (rc != WHEELSET_OK) {
+                char what[96];
+                fflush(stdout);
+                snprintf(what, sizeof what, "integration stopped at t = %.6f s", t);
+                lib_error(what, rc);
+            }
+        }
+        rc = wheelset_rk45_dense(state, ti, q);
+        if (rc != WHEELSET_OK) lib_error("dense output", rc);
+        rc = wheelset_contact_solve(&m, q[2], q[3], &c);
+        if (rc != WHEELSET_OK) {
+            fflush(stdout);
+            lib_error("contact", rc);
+        }
+        if (wheelset_invariant(&m, q[2], q[3], &I) != WHEELSET_OK) I = NAN;
+        if (c.flags != (WHEELSET_CONTACT_APEX_OK | WHEELSET_CONTACT_BASE_OK)) outside++;
+        printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%u,%.15g\n", ti,
+               q[0] * g.d, q[1], q[2], q[3], c.y * g.d, c.z * g.d, c.chi_l * g.d, c.chi_r * g.d, c.xi_l * g.d,
+               c.xi_r * g.d, c.gamma_l, c.gamma_r, c.phidelta_l, c.phidelta_r, c.flags, I);
+    }
+    free(state);
+    if (outside > 0) {
+        fflush(stdout);
+        fprintf(stderr,
+                "wheelset orbit: warning: %lu of %lu rows lie outside the physical region (flags < 3);"
+                " there the closed forms are only an analytic continuation\n",
+                (unsigned long)outside, (unsigned long)(n + 1));
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------- sweep */
+
+static void help_sweep(FILE *f)
+{
+    fputs("Usage: wheelset sweep [OPTIONS]\n"
+          "Prints CSV of the kinematic wavelength against the yaw amplitude A of the\n"
+          "orbit through (A, 0), with a header line:\n"
+          "  amplitude_rad,wavelength_m,wavelength_beta_m,wavelength_linear_m,\n"
+          "  period_s,kinematic_conicity\n"
+          "wavelength_m is exact (wheelset_wavelength), wavelength_beta_m the first-order\n"
+          "perturbation 2 pi v/beta(A) (3.3.105), wavelength_linear_m Lorant's 2 pi v/omega;\n"
+          "period_s is inf for v = 0.\n\n"
+          "Sweep:\n"
+          "  --from=RAD     first amplitude [rad] (0)\n"
+          "  --to=RAD       last amplitude [rad] (the largest closed one, A_max)\n"
+          "  --points=N     number of amplitudes, >= 2 (21)\n",
+          f);
+    fputs(GEOMETRY_HELP, f);
+}
+
+static int cmd_sweep(int argc, char **argv)
+{
+    enum { NO = N_GEOM + 3 };
+    opt o[NO];
+    geom_opts go;
+    wheelset_geometry g, g1;
+    wheelset_model m, m1;
+    wheelset_cubic c1;
+    double from = 0.0, to = 0.0, points = 21.0, A_max, lam0, omega1;
+    size_t i, n;
+    int rc;
+
+    geom_defaults(&go, o);
+    o[N_GEOM + 0].name = "from";   o[N_GEOM + 0].kind = OPT_NONNEG; o[N_GEOM + 0].val = &from;
+    o[N_GEOM + 1].name = "to";     o[N_GEOM + 1].kind = OPT_NONNEG; o[N_GEOM + 1].val = &to;
+    o[N_GEOM + 2].name = "points"; o[N_GEOM + 2].kind = OPT_COUNT;  o[N_GEOM + 2].val = &points;
+    for (i = N_GEOM; i < NO; i++) o[i].seen = 0;
+    parse_options(argc, argv, o, NO, help_sweep);
+    geom_make(&go, o, &g, &m);
+    if ((rc = wheelset_max_amplitude(&m, &A_max)) != WHEELSET_OK) lib_error("largest amplitude", rc);
+    if (!o[N_GEOM + 1].seen) to = A_max;
+    {
+        char buf[160];
+        if (from > A_max || to > A_max) {
+            snprintf(buf, sizeof buf, "%.6g rad exceeds the largest closed amplitude A_max = %.6g rad of this geometry",
+                     from > A_max ? from : to, A_max);
+            usage_error("%s%s", from > A_max ? "--from=" : "--to=", buf);
+        }
+    }
+    if (to < from) usage_error("--to must not be smaller than --from%s%s", "", "");
+    /* the wavelengths do not depend on v: beta and omega at v = 1 m/s */
+    g1 = g;
+    g1.v = 1.0;
+    if ((rc = wheelset_model_from_geometry(&g1, &m1)) != WHEELSET_OK) lib_error("geometry", rc);
+    if ((rc = wheelset_cubic_coeffs(&m1, &c1)) != WHEELSET_OK) lib_error("cubic coefficients", rc);
+    if ((rc = wheelset_omega(&m1, &omega1)) != WHEELSET_OK) lib_error("omega", rc);
+    lam0 = TWO_PI / omega1;
+    n = (size_t)points;
+    printf("amplitude_rad,wavelength_m,wavelength_beta_m,wavelength_linear_m,period_s,kinematic_conicity\n");
+    for (i = 0; i < n; i++) {
+        double A = from + (to - from) * (double)i / (double)(n - 1), lam, beta, T, gk;
+        char what[96];
+        if (i == n - 1) A = to;
+        rc = wheelset_wavelength(&g, A, &lam);
+        if (rc != WHEELSET_OK) {
+            fflush(stdout);
+            snprintf(what, sizeof what, "wavelength at A = %.6g rad (A_max = %.6g rad)", A, A_max);
+            lib_error(what, rc);
+        }
+        if ((rc = wheelset_kinematic_conicity(&g, A, &gk)) != WHEELSET_OK) {
+            fflush(stdout);
+            lib_error("kinematic conicity", rc);
+        }
+        if (g.v == 0.0) T = HUGE_VAL;
+        else if ((rc = wheelset_period(&m, A, &T)) != WHEELSET_OK) {
+            fflush(stdout);
+            lib_error("period", rc);
+        }
+        printf("%.10g,%.10g,", A, lam);
+        if (wheelset_beta(&c1, A, &beta) == WHEELSET_OK) printf("%.10g,", TWO_PI / beta);
+        else printf("nan,");
+        printf("%.10g,%.10g,%.10g\n", lam0, T, gk);
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------- main */
+
+static void help_main(FILE *f)
+{
+    fputs("Usage: wheelset COMMAND [OPTIONS]\n"
+          "Nonlinear kinematics of a railway wheelset (libwheelset).\n\n"
+          "Commands:\n"
+          "  analyze   hunting analysis of a wheelset (the report of make demo)\n"
+          "  orbit     CSV of a trajectory: time, psi, theta and the contact quantities\n"
+          "  sweep     CSV of the kinematic wavelength against the yaw amplitude\n"
+          "  help [COMMAND]   this help, or a command's\n\n"
+          "Every command takes the geometry options (--R, --alpha or --taper, --r, --d,\n"
+          "--v; the default is the standard wheelset R = 0.46 m, 1:40, r = 0.3 m,\n"
+          "d = 0.75 m, v = 30 m/s) and --help.  Options: --name=value or --name value.\n"
+          "  --version   print the version\n"
+          "Exit status: 0 success, 1 library error, 2 usage error.  See wheelset(1).\n",
+          f);
+}
+
+typedef struct command {
+    const char *name;
+    int (*run)(int, char **);
+    void (*help)(FILE *);
+} command;
+
+static const command commands[] = {
+    { "analyze", cmd_analyze, help_analyze },
+    { "orbit", cmd_orbit, help_orbit },
+    { "sweep", cmd_sweep, help_sweep },
+};
+
+static const command *find_command(const char *name)
+{
+    size_t i;
+    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(commands[i].name, name) == 0) return &commands[i];
+    return NULL;
+}
+
+int main(int argc, char **argv)
+{
+    const command *c;
+    int rc;
+    if (argc < 2) {
+        help_main(stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        help_main(stdout);
+        return 0;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        int v = wheelset_version();
+        printf("wheelset (libwheelset) %d.%d.%d\n", v / 10000, v / 100 % 100, v % 100);
+        return 0;
+    }
+    if (strcmp(argv[1], "help") == 0) {
+        if (argc == 2) {
+            help_main(stdout);
+            return 0;
+        }
+        c = find_command(argv[2]);
+        if (c == NULL) usage_error("unknown command '%s'%s", argv[2], "");
+        if (argc > 3) usage_error("help: unexpected argument '%s'%s", argv[3], "");
+        c->help(stdout);
+        return 0;
+    }
+    c = find_command(argv[1]);
+    if (c == NULL) {
+        if (argv[1][0] == '-') usage_error("unknown option '%s' (a command comes first)%s", argv[1], "");
+        usage_error("unknown command '%s'%s", argv[1], "");
+    }
+    g_cmd = c->name;
+    rc = c->run(argc - 2, argv + 2);
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "wheelset %s: error writing the output\n", c->name);
+        return 1;
+    }
+    return rc;
+}
