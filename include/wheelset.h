@@ -331,7 +331,8 @@ WHEELSET_API int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, d
  *   h_min       smallest step, 0 = none; a step rejected at h_min fails with
  *               WHEELSET_ESTEP (the last step, landing on t_end, may be
  *               shorter);
- *   h_max       largest step, 0 = none;
+ *   h_max       largest step, 0 = none (+Inf is WHEELSET_EINVAL, as any
+ *               non-finite or negative step option);
  *   max_steps   total step attempts (accepted + rejected) of one
  *               wheelset_rk45 call or of one stepping state, 0 = default
  *               (10^7). */
@@ -394,7 +395,12 @@ WHEELSET_API int wheelset_rk45(wheelset_rhs f, void *user, size_t n, double *t, 
 /* Stepping interface of the same method.  The state lives in caller memory
  * of wheelset_rk45_work_len(n) doubles (an array of doubles only, layout
  * private); f and user are passed on every call, so the state can be copied
- * with memcpy and several states can share one f.
+ * with memcpy and several states can share one f.  Every call checks the
+ * state's header (magic number, counters, times, tolerances, step limits,
+ * flags): a state not written by a successful init, or whose header was
+ * overwritten, counts as not initialised (EINVAL, no undefined behaviour).
+ * The vectors are not checked beyond what the calls compute (a non-finite
+ * interpolant is EDOMAIN).
  *
  * wheelset_rk45_init: starts at (t0, y0) towards t_end (f is never called
  * beyond it); evaluates f(t0, y0) and, unless opts->h_init > 0, one probe for

@@ -15,13 +15,13 @@
  * no growth right after a rejection, and a dead band 0.1 <= err <= 0.43
  * that keeps h (no pow()).
  *
- * Layout of the state (doubles only): header of HDR doubles, then
- * vectors of n: y, k1..k16, stage/new state, 8 dense coefficients, scratch.
+ * Layout of the state (doubles only): the header of ode.h, then vectors
+ * of n: y, k1..k16, stage/new state, 8 dense coefficients, scratch.  What
+ * does not depend on the method (options, starting step, driver, dense
+ * output and events) is in ode.c.
  */
 #include "internal.h"
-
-#include <float.h>
-#include <stdint.h>
+#include "ode.h"
 
 /* --------------------------------------------------------- coefficients */
 
@@ -154,127 +154,28 @@ static const double D[4][12] = {
 #define DB_LO 0.1  /* below: grow (0.75 err^-1/8 >= 1) */
 #define DB_HI 0.43 /* above: shrink; between: keep h */
 #define MAX_CONSEC_REJECT 80  /* <= 12 * 80 = 960 calls in one step */
-#define DEFAULT_MAX_STEPS 10000000.0
-#define DEFAULT_TOL 1e-6
-#define EVENT_SAMPLES 8
 
 /* --------------------------------------------------------------- layout */
 
 #define MAGIC 8538538.53125 /* exact in binary */
-enum {
-    H_MAGIC, H_N, H_T, H_TPREV, H_H, H_HLAST, H_TEND, H_RTOL, H_ATOL, H_HMIN, H_HMAX,
-    H_MAXSTEPS, H_NFEV, H_NACC, H_NREJ, H_SPARE, H_REJECTED, H_DENSE, H_HAVESTEP,
-    HDR
-};
-#define V_Y 0u   /* k_j is vector j, j = 1..16 */
+#define V_Y WS_ODE_V_Y /* k_j is vector j, j = 1..16 (k1 = WS_ODE_V_F0) */
 #define V_YS 17u /* stage state, then y_new */
 #define V_R 18u  /* rcont1..8: vectors 18..25 */
 #define V_SCR 26u
 #define NVEC 27u
 
-#define N_MAX_EXACT 4503599627370496.0 /* 2^52 */
-
-size_t wheelset_dop853_work_len(size_t n)
-{
-    if (n == 0 || n > (SIZE_MAX - (size_t)HDR) / NVEC || (double)n > N_MAX_EXACT)
-        return 0;
-    return (size_t)HDR + NVEC * n;
-}
-
-static double *vec(double *s, size_t n, unsigned which)
-{
-    return s + HDR + (size_t)which * n;
-}
-
-static const double *cvec(const double *s, size_t n, unsigned which)
-{
-    return s + HDR + (size_t)which * n;
-}
-
-static size_t state_n(const double *s)
-{
-    double dn;
-    if (!s || s[H_MAGIC] != MAGIC)
-        return 0;
-    dn = s[H_N];
-    if (!(dn >= 1.0 && dn <= N_MAX_EXACT) || dn != floor(dn))
-        return 0;
-    return (size_t)dn;
-}
-
-/* ------------------------------------------------------------- options */
-
-typedef struct dop_cfg {
-    double rtol, atol, h_init, h_min, h_max, max_steps;
-} dop_cfg;
-
-#define FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
-
-static int read_opts(const wheelset_rk45_opts *o, dop_cfg *c)
-{
-    c->rtol = DEFAULT_TOL;
-    c->atol = DEFAULT_TOL;
-    c->h_init = 0.0;
-    c->h_min = 0.0;
-    c->h_max = HUGE_VAL;
-    c->max_steps = DEFAULT_MAX_STEPS;
-    if (!o)
-        return WHEELSET_OK;
-    if (FITS(o, wheelset_rk45_opts, rtol))
-        c->rtol = o->rtol;
-    if (FITS(o, wheelset_rk45_opts, atol))
-        c->atol = o->atol;
-    if (FITS(o, wheelset_rk45_opts, h_init))
-        c->h_init = o->h_init;
-    if (FITS(o, wheelset_rk45_opts, h_min))
-        c->h_min = o->h_min;
-    if (FITS(o, wheelset_rk45_opts, h_max) && o->h_max != 0.0)
-        c->h_max = o->h_max;
-    if (FITS(o, wheelset_rk45_opts, max_steps) && o->max_steps != 0)
-        c->max_steps = (double)o->max_steps;
-    if (!(ws_finite(c->rtol) && c->rtol > 0.0) || !(ws_finite(c->atol) && c->atol > 0.0)
-        || !(ws_finite(c->h_init) && c->h_init >= 0.0)
-        || !(ws_finite(c->h_min) && c->h_min >= 0.0)
-        || !(c->h_max == HUGE_VAL || (ws_finite(c->h_max) && c->h_max > 0.0))
-        || c->h_min > c->h_max)
-        return WHEELSET_EINVAL;
-    return WHEELSET_OK;
-}
-
-static void write_stats(const double *s, wheelset_rk45_stats *st)
-{
-    if (!st)
-        return;
-    if (FITS(st, wheelset_rk45_stats, nfev))
-        st->nfev = (size_t)s[H_NFEV];
-    if (FITS(st, wheelset_rk45_stats, naccept))
-        st->naccept = (size_t)s[H_NACC];
-    if (FITS(st, wheelset_rk45_stats, nreject))
-        st->nreject = (size_t)s[H_NREJ];
-    if (FITS(st, wheelset_rk45_stats, h_last))
-        st->h_last = s[H_HLAST];
-}
-
-/* ---------------------------------------------------------------- init */
-
-static double stage_t(double t, double c, double h, double t_new)
-{
-    double ts = t + c * h;
-    if (h > 0.0 ? ts > t_new : ts < t_new)
-        ts = t_new;
-    return ts;
-}
+/* ---------------------------------------------------------------- step */
 
 /* ys = y + h sum_j a_j k_j over the row r */
 static void stage_state(double *s, size_t n, const row *r, double h)
 {
-    const double *y = cvec(s, n, V_Y);
-    double *ys = vec(s, n, V_YS);
+    const double *y = ws_ode_cvec(s, n, V_Y);
+    double *ys = ws_ode_vec(s, n, V_YS);
     const double *k[12];
     size_t i;
     int m;
     for (m = 0; m < r->cnt; m++)
-        k[m] = cvec(s, n, (unsigned)r->j[m]);
+        k[m] = ws_ode_cvec(s, n, (unsigned)r->j[m]);
     for (i = 0; i < n; i++) {
         double acc = 0.0;
         for (m = 0; m < r->cnt; m++)
@@ -283,198 +184,54 @@ static void stage_state(double *s, size_t n, const row *r, double h)
     }
 }
 
-/* HNW I, II.4 with order 8 and RMS norms; uses k2 and ys as scratch. */
-static double initial_step(wheelset_rhs f, void *user, size_t n, double *s, int *rc)
-{
-    const double *y = vec(s, n, V_Y), *f0 = vec(s, n, 1);
-    double *y1 = vec(s, n, V_YS), *f1 = vec(s, n, 2);
-    const double t0 = s[H_T], t_end = s[H_TEND], rtol = s[H_RTOL], atol = s[H_ATOL];
-    const double dir = t_end > t0 ? 1.0 : -1.0;
-    const double hmax = fmin(s[H_HMAX], fabs(t_end - t0));
-    const double dn = (double)n;
-    double dnf = 0.0, dny = 0.0, der2 = 0.0, der12, h, h1;
-    size_t i;
-    int r;
-
-    *rc = WHEELSET_OK;
-    for (i = 0; i < n; i++) {
-        double sk = atol + rtol * fabs(y[i]);
-        dnf += (f0[i] / sk) * (f0[i] / sk);
-        dny += (y[i] / sk) * (y[i] / sk);
-    }
-    dnf /= dn;
-    dny /= dn;
-    if (dnf <= 1e-10 || dny <= 1e-10 || !ws_finite(dnf) || !ws_finite(dny))
-        h = 1e-6;
-    else
-        h = 0.01 * sqrt(dny / dnf);
-    if (!(h > 0.0) || !ws_finite(h))
-        h = 1e-6;
-    h = fmin(h, hmax);
-    for (i = 0; i < n; i++)
-        y1[i] = y[i] + dir * h * f0[i];
-    r = f(stage_t(t0, 1.0, dir * h, t_end), y1, f1, user);
-    s[H_NFEV] += 1.0;
-    if (r < 0) {
-        *rc = WHEELSET_ECALLBACK;
-        return 0.0;
-    }
-    if (r > 0)
-        return dir * h;
-    for (i = 0; i < n; i++) {
-        double sk = atol + rtol * fabs(y[i]);
-        double d = (f1[i] - f0[i]) / sk;
-        der2 += d * d;
-    }
-    der2 = sqrt(der2 / dn) / h;
-    der12 = fmax(der2, sqrt(dnf));
-    if (!ws_finite(der12))
-        return dir * h;
-    if (der12 <= 1e-15)
-        h1 = fmax(1e-6, h * 1e-3);
-    else
-        h1 = pow(0.01 / der12, 0.125);
-    h = fmin(fmin(100.0 * h, h1), hmax);
-    return dir * h;
-}
-
-static int dop_init(wheelset_rhs f, void *user, size_t n, double t0, const double *y0,
-                    double t_end, const wheelset_rk45_opts *opts, double *s, int dense)
-{
-    dop_cfg c;
-    double *y, *k1, h;
-    size_t i;
-    int rc;
-
-    if (!f || !y0 || !s || n == 0 || wheelset_dop853_work_len(n) == 0 || !ws_finite(t0)
-        || !ws_finite(t_end))
-        return WHEELSET_EINVAL;
-    for (i = 0; i < n; i++)
-        if (!ws_finite(y0[i]))
-            return WHEELSET_EINVAL;
-    if (read_opts(opts, &c) != WHEELSET_OK)
-        return WHEELSET_EINVAL;
-
-    s[H_MAGIC] = 0.0;
-    s[H_N] = (double)n;
-    s[H_T] = t0;
-    s[H_TPREV] = t0;
-    s[H_H] = 0.0;
-    s[H_HLAST] = 0.0;
-    s[H_TEND] = t_end;
-    s[H_RTOL] = c.rtol;
-    s[H_ATOL] = c.atol;
-    s[H_HMIN] = c.h_min;
-    s[H_HMAX] = c.h_max;
-    s[H_MAXSTEPS] = c.max_steps;
-    s[H_NFEV] = 0.0;
-    s[H_NACC] = 0.0;
-    s[H_NREJ] = 0.0;
-    s[H_SPARE] = 0.0;
-    s[H_REJECTED] = 0.0;
-    s[H_DENSE] = dense ? 1.0 : 0.0;
-    s[H_HAVESTEP] = 0.0;
-    y = vec(s, n, V_Y);
-    k1 = vec(s, n, 1);
-    for (i = 0; i < n; i++)
-        y[i] = y0[i];
-    if (t_end != t0) {
-        rc = f(t0, y, k1, user);
-        s[H_NFEV] = 1.0;
-        if (rc != 0)
-            return WHEELSET_ECALLBACK;
-        for (i = 0; i < n; i++)
-            if (!ws_finite(k1[i]))
-                return WHEELSET_ECALLBACK;
-        if (c.h_init > 0.0) {
-            h = fmin(fmin(c.h_init, c.h_max), fabs(t_end - t0));
-            h = t_end > t0 ? h : -h;
-        } else {
-            h = initial_step(f, user, n, s, &rc);
-            if (rc != WHEELSET_OK)
-                return rc;
-        }
-        s[H_H] = h;
-    }
-    s[H_MAGIC] = MAGIC;
-    return WHEELSET_OK;
-}
-
-int wheelset_dop853_init(wheelset_rhs f, void *user, size_t n, double t0, const double *y0,
-                         double t_end, const wheelset_rk45_opts *opts, double *state,
-                         size_t state_len)
-{
-    size_t need = wheelset_dop853_work_len(n);
-    if (need == 0 || state_len < need)
-        return WHEELSET_EINVAL;
-    return dop_init(f, user, n, t0, y0, t_end, opts, state, 1);
-}
-
-/* ---------------------------------------------------------------- step */
-
 /* Calls f for stage `stage` at ts into k_stage; 0, > 0 (retry) or < 0. */
 static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
                 int *calls)
 {
     (*calls)++;
-    return f(ts, cvec(s, n, V_YS), vec(s, n, stage), user);
+    return f(ts, ws_ode_cvec(s, n, V_YS), ws_ode_vec(s, n, stage), user);
 }
 
 static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
 {
-    double *y = vec(s, n, V_Y), *ys = vec(s, n, V_YS);
-    const double t = s[H_T], t_end = s[H_TEND], rtol = s[H_RTOL], atol = s[H_ATOL];
-    const double h_min = s[H_HMIN], h_max = s[H_HMAX], max_steps = s[H_MAXSTEPS];
-    const double dir = t_end > t ? 1.0 : -1.0;
+    double *y = ws_ode_vec(s, n, V_Y), *ys = ws_ode_vec(s, n, V_YS);
+    const double rtol = s[H_RTOL], atol = s[H_ATOL];
     const int dense = s[H_DENSE] != 0.0;
-    double h = s[H_H];
-    int rejected = s[H_REJECTED] != 0.0;
-    int consec = 0;
+    ws_ode_try tr;
     size_t i;
 
-    if (t == t_end)
+    if (!ws_ode_begin(s, &tr))
         return WHEELSET_OK;
     for (;;) {
-        double t_new, ah, err = 0.0, hnew, ah_new;
-        int last = 0, rc = 0, bad = 0, calls = 0;
+        const int rc_trial = ws_ode_trial(s, &tr);
+        const double h = tr.h, t = tr.t, t_new = tr.t_new, ah = tr.ah;
+        double err = 0.0;
+        int rc = 0, bad = 0, calls = 0;
         unsigned st;
 
-        if (s[H_NACC] + s[H_NREJ] >= max_steps)
-            return WHEELSET_EMAXSTEPS;
-        ah = fabs(h);
-        if (ah > h_max)
-            ah = h_max;
-        if (ah < h_min)
-            ah = h_min;
-        h = dir * ah;
-        if (dir * (t + 1.01 * h - t_end) >= 0.0) {
-            h = t_end - t;
-            ah = fabs(h);
-            last = 1;
-        }
-        if (!(ah > 8.0 * DBL_EPSILON * fabs(t)) || ah == 0.0)
-            return WHEELSET_ESTEP;
-        t_new = last ? t_end : t + h;
+        if (rc_trial != WHEELSET_OK)
+            return rc_trial;
 
         /* stages 2..12 */
         for (st = 2; st <= 12 && rc == 0; st++) {
             stage_state(s, n, &A[st], h);
-            rc = call(f, user, s, n, st, st == 12 ? t_new : stage_t(t, C[st], h, t_new),
+            rc = call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, C[st], h, t_new),
                       &calls);
         }
         if (rc == 0) {
             /* new solution (into ys), error estimate */
-            const double *k1 = cvec(s, n, 1), *k9 = cvec(s, n, 9), *k12 = cvec(s, n, 12);
+            const double *k1 = ws_ode_cvec(s, n, 1), *k9 = ws_ode_cvec(s, n, 9);
+            const double *k12 = ws_ode_cvec(s, n, 12);
             const double *ke[8];
             double err5 = 0.0, err3 = 0.0, deno;
             int m;
             for (m = 0; m < 8; m++)
-                ke[m] = cvec(s, n, (unsigned)ER.j[m]);
+                ke[m] = ws_ode_cvec(s, n, (unsigned)ER.j[m]);
             {
                 const row *b = &A[13];
                 const double *kb[8];
                 for (m = 0; m < 8; m++)
-                    kb[m] = cvec(s, n, (unsigned)b->j[m]);
+                    kb[m] = ws_ode_cvec(s, n, (unsigned)b->j[m]);
                 for (i = 0; i < n; i++) {
                     double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
                     for (m = 0; m < 8; m++) {
@@ -503,7 +260,7 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
                 /* f at the new point: next k1 (FSAL); failure rejects */
                 rc = call(f, user, s, n, 13, t_new, &calls);
                 if (rc == 0) {
-                    const double *k13 = cvec(s, n, 13);
+                    const double *k13 = ws_ode_cvec(s, n, 13);
                     for (i = 0; i < n; i++)
                         if (!ws_finite(k13[i]))
                             bad = 1;
@@ -513,10 +270,10 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc == 0 && !bad && err <= 1.0 && dense) {
             /* the dense output's rcont1..4 need y_new (in ys) before the
              * extra stages overwrite ys */
-            double *r1 = vec(s, n, V_R), *r2 = vec(s, n, V_R + 1), *r3 = vec(s, n, V_R + 2);
-            double *r4 = vec(s, n, V_R + 3);
-            const double *k1 = cvec(s, n, 1), *k13 = cvec(s, n, 13);
-            double *save = vec(s, n, V_SCR);
+            double *r1 = ws_ode_vec(s, n, V_R), *r2 = ws_ode_vec(s, n, V_R + 1);
+            double *r3 = ws_ode_vec(s, n, V_R + 2), *r4 = ws_ode_vec(s, n, V_R + 3);
+            const double *k1 = ws_ode_cvec(s, n, 1), *k13 = ws_ode_cvec(s, n, 13);
+            double *save = ws_ode_vec(s, n, V_SCR);
             for (i = 0; i < n; i++) {
                 double ydiff = ys[i] - y[i], bspl = h * k1[i] - ydiff;
                 save[i] = ys[i];
@@ -527,17 +284,17 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             }
             for (st = 14; st <= 16 && rc == 0; st++) {
                 stage_state(s, n, &A[st], h);
-                rc = call(f, user, s, n, st, stage_t(t, C[st], h, t_new), &calls);
+                rc = call(f, user, s, n, st, ws_ode_stage_t(t, C[st], h, t_new), &calls);
             }
             if (rc == 0) {
                 int r;
                 for (r = 0; r < 4; r++) {
-                    double *rc5 = vec(s, n, V_R + 4 + (unsigned)r);
+                    double *rc5 = ws_ode_vec(s, n, V_R + 4 + (unsigned)r);
                     for (i = 0; i < n; i++) {
                         double acc = 0.0;
                         int m;
                         for (m = 0; m < 12; m++)
-                            acc += D[r][m] * cvec(s, n, (unsigned)DJ[m])[i];
+                            acc += D[r][m] * ws_ode_cvec(s, n, (unsigned)DJ[m])[i];
                         rc5[i] = h * acc;
                         if (!ws_finite(rc5[i]))
                             bad = 1;
@@ -553,296 +310,75 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             return WHEELSET_ECALLBACK;
 
         if (rc == 0 && !bad && err <= 1.0) {
-            double *k1 = vec(s, n, 1);
-            const double *k13 = cvec(s, n, 13);
-            if (err >= DB_LO && err <= DB_HI) {
-                hnew = h;
-            } else {
-                double fac = pow(err, EXPO) / SAFE;
-                if (fac < 1.0 / FAC_MAX)
-                    fac = 1.0 / FAC_MAX;
-                if (fac > 1.0 / FAC_MIN)
-                    fac = 1.0 / FAC_MIN;
-                hnew = h / fac;
-            }
-            ah_new = fabs(hnew);
-            if (rejected && ah_new > ah)
-                ah_new = ah;
-            for (i = 0; i < n; i++) {
-                y[i] = ys[i];
-                k1[i] = k13[i];
-            }
-            s[H_NACC] += 1.0;
-            s[H_TPREV] = t;
-            s[H_T] = t_new;
-            s[H_HLAST] = h;
-            s[H_H] = dir * ah_new;
-            s[H_REJECTED] = 0.0;
-            s[H_HAVESTEP] = 1.0;
+            /* accepted: keep h inside the dead band */
+            double hnew = h;
+            if (!(err >= DB_LO && err <= DB_HI))
+                hnew = ws_ode_resize(h, pow(err, EXPO) / SAFE, 1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            ws_ode_accept(s, n, &tr, V_YS, 13, hnew);
             return WHEELSET_OK;
         }
 
-        s[H_NREJ] += 1.0;
-        if (rc == 0 && !bad && err > 1.0) {
-            double fac = pow(err, EXPO) / SAFE;
-            if (fac > 1.0 / FAC_MIN)
-                fac = 1.0 / FAC_MIN;
-            h = h / fac;
-        } else {
-            h = h * FAC_MIN;
-        }
-        rejected = 1;
-        s[H_REJECTED] = 1.0;
-        s[H_H] = h;
-        if (ah <= h_min)
-            return WHEELSET_ESTEP;
-        if (++consec >= MAX_CONSEC_REJECT)
-            return WHEELSET_ESTEP;
+        /* rejected: err > 1, non-finite, or f asked for a smaller step */
+        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, EXPO) / SAFE : 0.0, 1.0 / FAC_MIN,
+                           FAC_MIN, MAX_CONSEC_REJECT);
+        if (rc != WHEELSET_OK)
+            return rc;
     }
-}
-
-int wheelset_dop853_step(wheelset_rhs f, void *user, double *state, double *t, double *y)
-{
-    size_t n = state_n(state), i;
-    int rc;
-    if (n == 0 || !f)
-        return WHEELSET_EINVAL;
-    rc = dop_step(f, user, n, state);
-    if (rc != WHEELSET_OK)
-        return rc;
-    if (t)
-        *t = state[H_T];
-    if (y) {
-        const double *ys = cvec(state, n, V_Y);
-        for (i = 0; i < n; i++)
-            y[i] = ys[i];
-    }
-    return WHEELSET_OK;
-}
-
-int wheelset_dop853_get(const double *state, double *t, double *y, wheelset_rk45_stats *stats)
-{
-    size_t n = state_n(state), i;
-    if (n == 0)
-        return WHEELSET_EINVAL;
-    if (t)
-        *t = state[H_T];
-    if (y) {
-        const double *ys = cvec(state, n, V_Y);
-        for (i = 0; i < n; i++)
-            y[i] = ys[i];
-    }
-    write_stats(state, stats);
-    return WHEELSET_OK;
 }
 
 /* --------------------------------------------------------- dense output */
 
-static double dense_one(const double *s, size_t n, size_t i, double th)
+/* DOP853's interpolant at theta, component i. */
+static double dop_dense(const double *s, size_t n, size_t i, double th)
 {
     const double th1 = 1.0 - th;
-    const double r1 = cvec(s, n, V_R)[i], r2 = cvec(s, n, V_R + 1)[i];
-    const double r3 = cvec(s, n, V_R + 2)[i], r4 = cvec(s, n, V_R + 3)[i];
-    const double r5 = cvec(s, n, V_R + 4)[i], r6 = cvec(s, n, V_R + 5)[i];
-    const double r7 = cvec(s, n, V_R + 6)[i], r8 = cvec(s, n, V_R + 7)[i];
+    const double r1 = ws_ode_cvec(s, n, V_R)[i], r2 = ws_ode_cvec(s, n, V_R + 1)[i];
+    const double r3 = ws_ode_cvec(s, n, V_R + 2)[i], r4 = ws_ode_cvec(s, n, V_R + 3)[i];
+    const double r5 = ws_ode_cvec(s, n, V_R + 4)[i], r6 = ws_ode_cvec(s, n, V_R + 5)[i];
+    const double r7 = ws_ode_cvec(s, n, V_R + 6)[i], r8 = ws_ode_cvec(s, n, V_R + 7)[i];
     const double conpar = r5 + th * (r6 + th1 * (r7 + th * r8));
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * conpar)));
 }
 
-static void dense_eval(const double *s, size_t n, double t, double *out)
+static const ws_ode_method DOP853 = { MAGIC, NVEC, V_YS, V_R, V_SCR, 0.125, dop_step, dop_dense };
+
+/* ------------------------------------------------------------------ API */
+
+size_t wheelset_dop853_work_len(size_t n)
 {
-    const double tp = s[H_TPREV], tc = s[H_T];
-    size_t i;
-    if (t == tc || s[H_HAVESTEP] == 0.0) {
-        const double *y = cvec(s, n, V_Y);
-        for (i = 0; i < n; i++)
-            out[i] = y[i];
-    } else if (t == tp) {
-        const double *r1 = cvec(s, n, V_R);
-        for (i = 0; i < n; i++)
-            out[i] = r1[i];
-    } else {
-        const double th = (t - tp) / (tc - tp);
-        for (i = 0; i < n; i++)
-            out[i] = dense_one(s, n, i, th);
-    }
+    return ws_ode_work_len(&DOP853, n);
 }
 
-static int in_last_step(const double *s, double t)
+int wheelset_dop853(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
+                    const wheelset_rk45_opts *opts, double *work, wheelset_rk45_stats *stats)
 {
-    const double tp = s[H_TPREV], tc = s[H_T];
-    if (s[H_HAVESTEP] == 0.0 || s[H_DENSE] == 0.0)
-        return t == tc;
-    return tc > tp ? (t >= tp && t <= tc) : (t <= tp && t >= tc);
+    return ws_ode_drive(&DOP853, f, user, n, t, t_end, y, opts, work, stats);
+}
+
+int wheelset_dop853_init(wheelset_rhs f, void *user, size_t n, double t0, const double *y0,
+                         double t_end, const wheelset_rk45_opts *opts, double *state,
+                         size_t state_len)
+{
+    return ws_ode_init(&DOP853, f, user, n, t0, y0, t_end, opts, state, state_len);
+}
+
+int wheelset_dop853_step(wheelset_rhs f, void *user, double *state, double *t, double *y)
+{
+    return ws_ode_step(&DOP853, f, user, state, t, y);
+}
+
+int wheelset_dop853_get(const double *state, double *t, double *y, wheelset_rk45_stats *stats)
+{
+    return ws_ode_get(&DOP853, state, t, y, stats);
 }
 
 int wheelset_dop853_dense(const double *state, double t, double *y)
 {
-    size_t n = state_n(state), i;
-    if (n == 0 || !y || !ws_finite(t) || !in_last_step(state, t))
-        return WHEELSET_EINVAL;
-    if (t != state[H_T] && t != state[H_TPREV]) {
-        const double th = (t - state[H_TPREV]) / (state[H_T] - state[H_TPREV]);
-        for (i = 0; i < n; i++)
-            if (!ws_finite(dense_one(state, n, i, th)))
-                return WHEELSET_EDOMAIN;
-    }
-    dense_eval(state, n, t, y);
-    return WHEELSET_OK;
-}
-
-/* --------------------------------------------------------------- events */
-
-static int sgn(double g)
-{
-    return (g > 0.0) - (g < 0.0);
-}
-
-static int event_g(double *s, size_t n, wheelset_event g, void *user, double t, double *val)
-{
-    double *scr = vec(s, n, V_SCR);
-    double v = 0.0;
-    size_t i;
-    dense_eval(s, n, t, scr);
-    for (i = 0; i < n; i++)
-        if (!ws_finite(scr[i]))
-            return WHEELSET_EDOMAIN;
-    if (g(t, scr, &v, user) != 0 || !ws_finite(v))
-        return WHEELSET_ECALLBACK;
-    *val = v;
-    return WHEELSET_OK;
-}
-
-static int event_refine(double *s, size_t n, wheelset_event g, void *user, double lo,
-                        double glo, double hi, double ghi, double *root)
-{
-    const double scale = fabs(s[H_T] - s[H_TPREV]);
-    const int slo = sgn(glo);
-    int side = 0, it;
-    double width_old = fabs(hi - lo);
-    for (it = 0; it < 200 && ghi != 0.0; it++) {
-        double tol = 1e-13 * scale + 4.0 * DBL_EPSILON * fmax(fabs(lo), fabs(hi));
-        double m, gm, w = fabs(hi - lo);
-        int rc;
-        if (w <= tol)
-            break;
-        if (it % 4 == 3 && w > 0.5 * width_old)
-            m = lo + 0.5 * (hi - lo);
-        else
-            m = hi - ghi * (hi - lo) / (ghi - glo);
-        if (it % 4 == 3)
-            width_old = w;
-        if (!((lo < m && m < hi) || (hi < m && m < lo)))
-            m = lo + 0.5 * (hi - lo);
-        if (m == lo || m == hi)
-            break;
-        rc = event_g(s, n, g, user, m, &gm);
-        if (rc != WHEELSET_OK)
-            return rc;
-        if (sgn(gm) == slo) {
-            lo = m;
-            glo = gm;
-            if (side == -1)
-                ghi *= 0.5;
-            side = -1;
-        } else {
-            hi = m;
-            ghi = gm;
-            if (side == 1)
-                glo *= 0.5;
-            side = 1;
-        }
-    }
-    *root = hi;
-    return WHEELSET_OK;
+    return ws_ode_dense(&DOP853, state, t, y);
 }
 
 int wheelset_dop853_event(double *state, wheelset_event g, void *user, int direction,
                           double t_after, int *found, double *t_root, double *y_root)
 {
-    size_t n = state_n(state), i, j;
-    double tp, tc, dir, ta, ga, root;
-    int sa, rc;
-
-    if (n == 0 || !g || !found || !t_root || !y_root || !ws_finite(t_after))
-        return WHEELSET_EINVAL;
-    tp = state[H_TPREV];
-    tc = state[H_T];
-    if (state[H_HAVESTEP] == 0.0 || state[H_DENSE] == 0.0 || tp == tc) {
-        *found = 0;
-        return WHEELSET_OK;
-    }
-    dir = tc > tp ? 1.0 : -1.0;
-    ta = dir * (t_after - tp) < 0.0 ? tp : t_after;
-    if (dir * (ta - tc) >= 0.0) {
-        *found = 0;
-        return WHEELSET_OK;
-    }
-    rc = event_g(state, n, g, user, ta, &ga);
-    if (rc != WHEELSET_OK)
-        return rc;
-    sa = sgn(ga);
-    for (j = 1; j <= EVENT_SAMPLES; j++) {
-        double tb = j == EVENT_SAMPLES ? tc
-                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
-        double gb;
-        int sb;
-        if (dir * (tb - ta) <= 0.0)
-            continue;
-        rc = event_g(state, n, g, user, tb, &gb);
-        if (rc != WHEELSET_OK)
-            return rc;
-        sb = sgn(gb);
-        if (sa != 0 && sb != sa) {
-            int crossing = sa < 0 ? 1 : -1;
-            if (direction == 0 || (direction > 0) == (crossing > 0)) {
-                rc = event_refine(state, n, g, user, ta, ga, tb, gb, &root);
-                if (rc != WHEELSET_OK)
-                    return rc;
-                dense_eval(state, n, root, vec(state, n, V_SCR));
-                {
-                    const double *scr = cvec(state, n, V_SCR);
-                    for (i = 0; i < n; i++)
-                        y_root[i] = scr[i];
-                }
-                *t_root = root;
-                *found = 1;
-                return WHEELSET_OK;
-            }
-        }
-        ta = tb;
-        ga = gb;
-        sa = sb;
-    }
-    *found = 0;
-    return WHEELSET_OK;
-}
-
-/* --------------------------------------------------------------- driver */
-
-int wheelset_dop853(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
-                    const wheelset_rk45_opts *opts, double *work, wheelset_rk45_stats *stats)
-{
-    const double *ys;
-    size_t i;
-    int rc;
-
-    if (!t || !y || !work)
-        return WHEELSET_EINVAL;
-    rc = dop_init(f, user, n, *t, y, t_end, opts, work, 0);
-    if (rc == WHEELSET_EINVAL)
-        return rc;
-    if (rc == WHEELSET_OK) {
-        while (work[H_T] != t_end) {
-            rc = dop_step(f, user, n, work);
-            if (rc != WHEELSET_OK)
-                break;
-        }
-    }
-    ys = cvec(work, n, V_Y);
-    *t = work[H_T];
-    for (i = 0; i < n; i++)
-        y[i] = ys[i];
-    write_stats(work, stats);
-    return rc;
+    return ws_ode_event(&DOP853, state, g, user, direction, t_after, found, t_root, y_root);
 }

@@ -746,6 +746,161 @@ static void test_stepping_matches_driver(void **state)
     assert_true(s1.h_last == s2.h_last && s1.h_last != 0.0);
 }
 
+/* The checks below concern the code that both adaptive methods share
+ * (src/ode.c); they run for wheelset_rk45 and wheelset_dop853. */
+typedef struct method {
+    const char *name;
+    size_t nvec; /* vectors of n after the header */
+    size_t (*work_len)(size_t);
+    int (*drive)(wheelset_rhs, void *, size_t, double *, double, double *,
+                 const wheelset_rk45_opts *, double *, wheelset_rk45_stats *);
+    int (*init)(wheelset_rhs, void *, size_t, double, const double *, double,
+                const wheelset_rk45_opts *, double *, size_t);
+    int (*step)(wheelset_rhs, void *, double *, double *, double *);
+    int (*get)(const double *, double *, double *, wheelset_rk45_stats *);
+    int (*dense)(const double *, double, double *);
+    int (*event)(double *, wheelset_event, void *, int, double, int *, double *, double *);
+} method;
+
+static const method METHODS[2] = {
+    { "rk45", 16, wheelset_rk45_work_len, wheelset_rk45, wheelset_rk45_init, wheelset_rk45_step,
+      wheelset_rk45_get, wheelset_rk45_dense, wheelset_rk45_event },
+    { "dop853", 27, wheelset_dop853_work_len, wheelset_dop853, wheelset_dop853_init,
+      wheelset_dop853_step, wheelset_dop853_get, wheelset_dop853_dense, wheelset_dop853_event },
+};
+
+/* Non-finite or negative step options are EINVAL (FINDINGS.md F4: +Inf
+ * h_max was accepted); h_max = 0 means none; f is never called. */
+static void test_einval_step_options(void **state)
+{
+    static const double bad[] = { HUGE_VAL, -HUGE_VAL, NAN, -1e-3 };
+    double work[WORK], y[2] = { WS_A, 0.0 }, t = 0.0;
+    wheelset_rk45_opts o;
+    counter c;
+    size_t b, mi;
+    int field;
+    (void)state;
+    counter_init(&c, 4);
+    for (mi = 0; mi < 2; mi++) {
+        const method *m = &METHODS[mi];
+        for (field = 0; field < 3; field++)
+            for (b = 0; b < sizeof bad / sizeof bad[0]; b++) {
+                o = opts_tol(1e-8);
+                if (field == 0)
+                    o.h_init = bad[b];
+                else if (field == 1)
+                    o.h_min = bad[b];
+                else
+                    o.h_max = bad[b];
+                assert_int_equal(m->drive(rhs, &c, 2, &t, 1.0, y, &o, work, NULL),
+                                 WHEELSET_EINVAL);
+                assert_int_equal(m->init(rhs, &c, 2, 0.0, y, 1.0, &o, work, WORK),
+                                 WHEELSET_EINVAL);
+            }
+        assert_int_equal(c.calls, 0);
+        assert_true(t == 0.0 && y[0] == WS_A && y[1] == 0.0);
+        o = opts_tol(1e-8);
+        o.h_max = 0.0;
+        assert_int_equal(m->drive(rhs, &c, 2, &t, 1.0, y, &o, work, NULL), WHEELSET_OK);
+        t = 0.0;
+        y[0] = WS_A;
+        y[1] = 0.0;
+        c.calls = 0;
+    }
+}
+
+/* After a failed init the state is unusable (FINDINGS.md F6). */
+static void test_failed_init_invalidates(void **state)
+{
+    double st[WORK], y[2] = { WS_A, 0.0 }, t;
+    wheelset_rk45_opts o = opts_tol(-1.0);
+    counter c;
+    size_t mi;
+    (void)state;
+    counter_init(&c, 4);
+    for (mi = 0; mi < 2; mi++) {
+        const method *m = &METHODS[mi];
+        assert_int_equal(m->init(rhs, &c, 2, 0.0, y, 1.0, NULL, st, WORK), WHEELSET_OK);
+        assert_int_equal(m->init(rhs, &c, 2, 0.0, y, 1.0, &o, st, WORK), WHEELSET_EINVAL);
+        assert_int_equal(m->get(st, &t, NULL, NULL), WHEELSET_EINVAL);
+        assert_int_equal(m->init(rhs, &c, 2, 0.0, y, 1.0, NULL, st, WORK), WHEELSET_OK);
+        assert_int_equal(m->init(rhs, &c, 2, 0.0, y, 1.0, NULL, st, 1), WHEELSET_EINVAL);
+        assert_int_equal(m->step(rhs, &c, st, &t, NULL), WHEELSET_EINVAL);
+    }
+}
+
+static int g_first(double t, const double *y, double *g, void *user)
+{
+    (void)t;
+    (void)user;
+    *g = y[0];
+    return 0;
+}
+
+/* A damaged state (caller memory; FINDINGS.md F5): with the magic number
+ * intact, each other header double set in turn to a hostile value.  Every
+ * call returns one of its documented codes, and OK only with finite
+ * outputs; NaN and -Inf are outside every field's range, so all four calls
+ * give EINVAL and leave their outputs alone.  Under UBSan: no undefined
+ * behaviour (e.g. a negative counter converted to size_t). */
+static void damaged_state(const method *m)
+{
+    static const double bad[] = { -7.0, NAN, 1e300, -1e300, HUGE_VAL, -HUGE_VAL, 0.0, 0.5,
+                                  2.0, DBL_MIN, 4.9406564584124654e-324, 9007199254740994.0 };
+    const size_t hdr = m->work_len(2) - 2 * m->nvec;
+    size_t idx, b;
+    counter c;
+    assert_int_equal(hdr, 20); /* the header documents 20 + nvec n */
+    for (idx = 2; idx < hdr; idx++)
+        for (b = 0; b < sizeof bad / sizeof bad[0]; b++) {
+            const double y0[2] = { WS_A, 0.0 };
+            const int invalid = isnan(bad[b]) || bad[b] == -HUGE_VAL;
+            double st[WORK], t = 0.0, y[2] = { 0.0, 0.0 }, tr = 7.0, yr[2] = { 7.0, 7.0 };
+            wheelset_rk45_stats s = stats_new();
+            int rc, found = 0, k;
+            counter_init(&c, 4);
+            assert_int_equal(m->init(rhs, &c, 2, 0.0, y0, 5.0, NULL, st, WORK), WHEELSET_OK);
+            assert_int_equal(m->step(rhs, &c, st, &t, y), WHEELSET_OK);
+            st[idx] = bad[b];
+            for (k = 0; k < 3; k++) {
+                rc = m->step(rhs, &c, st, &t, y);
+                assert_true(rc == WHEELSET_OK || rc == WHEELSET_EINVAL || rc == WHEELSET_ESTEP
+                            || rc == WHEELSET_EMAXSTEPS || rc == WHEELSET_ECALLBACK);
+                if (invalid)
+                    assert_int_equal(rc, WHEELSET_EINVAL);
+                if (rc == WHEELSET_OK)
+                    assert_true(isfinite(t) && isfinite(y[0]) && isfinite(y[1]));
+            }
+            rc = m->get(st, &t, y, &s);
+            assert_true(rc == WHEELSET_OK || rc == WHEELSET_EINVAL);
+            if (invalid)
+                assert_int_equal(rc, WHEELSET_EINVAL);
+            if (rc == WHEELSET_OK)
+                assert_true(isfinite(t) && isfinite(y[0]) && isfinite(y[1]) && isfinite(s.h_last)
+                            && s.naccept + s.nreject <= 10000000 && s.nfev >= s.naccept);
+            rc = m->dense(st, t, yr);
+            assert_true(rc == WHEELSET_OK || rc == WHEELSET_EINVAL || rc == WHEELSET_EDOMAIN);
+            if (invalid)
+                assert_true(rc == WHEELSET_EINVAL && yr[0] == 7.0);
+            if (rc == WHEELSET_OK)
+                assert_true(isfinite(yr[0]) && isfinite(yr[1]));
+            rc = m->event(st, g_first, NULL, 0, -1e300, &found, &tr, yr);
+            assert_true(rc == WHEELSET_OK || rc == WHEELSET_EINVAL || rc == WHEELSET_EDOMAIN
+                        || rc == WHEELSET_ECALLBACK);
+            if (invalid)
+                assert_true(rc == WHEELSET_EINVAL && tr == 7.0);
+            if (rc == WHEELSET_OK && found)
+                assert_true(isfinite(tr) && isfinite(yr[0]) && isfinite(yr[1]));
+        }
+}
+
+static void test_damaged_state(void **state)
+{
+    (void)state;
+    damaged_state(&METHODS[0]);
+    damaged_state(&METHODS[1]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -772,6 +927,9 @@ int main(void)
         cmocka_unit_test(test_canaries),
         cmocka_unit_test(test_struct_sizes),
         cmocka_unit_test(test_stepping_matches_driver),
+        cmocka_unit_test(test_einval_step_options),
+        cmocka_unit_test(test_failed_init_invalidates),
+        cmocka_unit_test(test_damaged_state),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,0 +1,519 @@
+/*
+ * ode.c - the method-independent part of the adaptive integrators
+ * (rk45.c, dop853.c): options, the starting step, the state check,
+ * statistics, the driver, dense output and event location.  A method is
+ * described by a ws_ode_method (ode.h): its magic number, its vectors, the
+ * exponent of its starting step, its step and its interpolant.
+ *
+ * Starting step: Hairer, Norsett, Wanner, Solving ODE I, 2nd ed. (1993),
+ * Section II.4, "Starting step size", with RMS norms.
+ * Event location: sign changes of g at EVENT_SAMPLES equal subintervals of
+ * the last step, refined on the interpolant by the Illinois variant of
+ * regula falsi with a bisection safeguard.
+ */
+#include "internal.h"
+#include "ode.h"
+
+#include <float.h>
+#include <stdint.h>
+
+#define DEFAULT_MAX_STEPS 10000000.0
+#define DEFAULT_TOL 1e-6
+#define EVENT_SAMPLES 8
+
+#define N_MAX_EXACT 4503599627370496.0   /* 2^52 */
+#define COUNT_MAX 9007199254740992.0     /* 2^53: counters are exact below */
+
+size_t ws_ode_work_len(const ws_ode_method *m, size_t n)
+{
+    if (n == 0 || n > (SIZE_MAX - (size_t)WS_ODE_HDR) / m->nvec || (double)n > N_MAX_EXACT)
+        return 0;
+    return (size_t)WS_ODE_HDR + m->nvec * n;
+}
+
+/* ---------------------------------------------------------- the state */
+
+static int is_count(double x)
+{
+    return x >= 0.0 && x <= COUNT_MAX && x == floor(x);
+}
+
+static int is_flag(double x)
+{
+    return x == 0.0 || x == 1.0;
+}
+
+/* n of a state written by ws_ode_init for method m, or 0 when s is not
+ * such a state: the magic number is not m's, or a header field is outside
+ * its range (ode.h), e.g. caller memory overwritten.  Once per public call. */
+static size_t state_n(const ws_ode_method *m, const double *s)
+{
+    double dn;
+    if (!s || s[H_MAGIC] != m->magic)
+        return 0; /* nothing else is read: s may be shorter than a header */
+    dn = s[H_N];
+    if (!(dn >= 1.0 && dn <= N_MAX_EXACT) || dn != floor(dn))
+        return 0;
+    if (!ws_finite(s[H_T]) || !ws_finite(s[H_TPREV]) || !ws_finite(s[H_TEND])
+        || !ws_finite(s[H_H]) || !ws_finite(s[H_HLAST]))
+        return 0;
+    if (!(ws_finite(s[H_RTOL]) && s[H_RTOL] > 0.0) || !(ws_finite(s[H_ATOL]) && s[H_ATOL] > 0.0))
+        return 0;
+    if (!(s[H_HMAX] == HUGE_VAL || (ws_finite(s[H_HMAX]) && s[H_HMAX] > 0.0))
+        || !(ws_finite(s[H_HMIN]) && s[H_HMIN] >= 0.0 && s[H_HMIN] <= s[H_HMAX]))
+        return 0;
+    if (!(s[H_MAXSTEPS] >= 1.0 && s[H_MAXSTEPS] <= (double)SIZE_MAX)
+        || s[H_MAXSTEPS] != floor(s[H_MAXSTEPS]))
+        return 0;
+    if (!is_count(s[H_NFEV]) || !is_count(s[H_NACC]) || !is_count(s[H_NREJ]))
+        return 0;
+    if (!(s[H_ERROLD] >= WS_ODE_ERR_OLD_MIN2 && s[H_ERROLD] <= 1.0))
+        return 0;
+    if (!is_flag(s[H_REJECTED]) || !is_flag(s[H_DENSE]) || !is_flag(s[H_HAVESTEP])
+        || s[H_SPARE] != 0.0)
+        return 0;
+    return (size_t)dn;
+}
+
+/* A counter of a valid state as a size_t, saturated (a 32-bit size_t). */
+static size_t count_size(double x)
+{
+    return x >= (double)SIZE_MAX ? SIZE_MAX : (size_t)x;
+}
+
+#define FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
+
+static void write_stats(const double *s, wheelset_rk45_stats *st)
+{
+    if (!st)
+        return;
+    if (FITS(st, wheelset_rk45_stats, nfev))
+        st->nfev = count_size(s[H_NFEV]);
+    if (FITS(st, wheelset_rk45_stats, naccept))
+        st->naccept = count_size(s[H_NACC]);
+    if (FITS(st, wheelset_rk45_stats, nreject))
+        st->nreject = count_size(s[H_NREJ]);
+    if (FITS(st, wheelset_rk45_stats, h_last))
+        st->h_last = s[H_HLAST];
+}
+
+/* ------------------------------------------------------------ options */
+
+typedef struct ode_cfg {
+    double rtol, atol, h_init, h_min, h_max, max_steps;
+} ode_cfg;
+
+/* The options with their defaults; h_max = HUGE_VAL encodes "none" (an
+ * h_max of 0).  EINVAL for a tolerance <= 0 or non-finite, an h_init, h_min
+ * or h_max < 0 or non-finite (also +Inf), or h_min > h_max > 0. */
+static int read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
+{
+    double h_max = 0.0;
+    c->rtol = DEFAULT_TOL;
+    c->atol = DEFAULT_TOL;
+    c->h_init = 0.0;
+    c->h_min = 0.0;
+    c->h_max = HUGE_VAL;
+    c->max_steps = DEFAULT_MAX_STEPS;
+    if (!o)
+        return WHEELSET_OK;
+    if (FITS(o, wheelset_rk45_opts, rtol))
+        c->rtol = o->rtol;
+    if (FITS(o, wheelset_rk45_opts, atol))
+        c->atol = o->atol;
+    if (FITS(o, wheelset_rk45_opts, h_init))
+        c->h_init = o->h_init;
+    if (FITS(o, wheelset_rk45_opts, h_min))
+        c->h_min = o->h_min;
+    if (FITS(o, wheelset_rk45_opts, h_max))
+        h_max = o->h_max;
+    if (FITS(o, wheelset_rk45_opts, max_steps) && o->max_steps != 0)
+        c->max_steps = (double)o->max_steps;
+    if (!(h_max == 0.0 || (ws_finite(h_max) && h_max > 0.0)))
+        return WHEELSET_EINVAL;
+    if (h_max != 0.0)
+        c->h_max = h_max;
+    if (!(ws_finite(c->rtol) && c->rtol > 0.0) || !(ws_finite(c->atol) && c->atol > 0.0)
+        || !(ws_finite(c->h_init) && c->h_init >= 0.0)
+        || !(ws_finite(c->h_min) && c->h_min >= 0.0) || c->h_min > c->h_max)
+        return WHEELSET_EINVAL;
+    return WHEELSET_OK;
+}
+
+/* --------------------------------------------------------------- init */
+
+/* Hairer's starting step (HNW I, II.4) with RMS norms and the method's
+ * exponent; uses the vectors F1 and ys.  Returns the signed step, or 0.0
+ * with *rc set on a callback stop. */
+static double initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n,
+                           double *s, int *rc)
+{
+    const double *y = ws_ode_cvec(s, n, WS_ODE_V_Y), *f0 = ws_ode_cvec(s, n, WS_ODE_V_F0);
+    double *y1 = ws_ode_vec(s, n, m->v_ys), *f1 = ws_ode_vec(s, n, WS_ODE_V_F1);
+    const double t0 = s[H_T], t_end = s[H_TEND], rtol = s[H_RTOL], atol = s[H_ATOL];
+    const double dir = t_end > t0 ? 1.0 : -1.0;
+    const double hmax = fmin(s[H_HMAX], fabs(t_end - t0));
+    const double dn = (double)n;
+    double dnf = 0.0, dny = 0.0, der2 = 0.0, der12, h, h1;
+    size_t i;
+    int r;
+
+    *rc = WHEELSET_OK;
+    for (i = 0; i < n; i++) {
+        double sk = atol + rtol * fabs(y[i]);
+        dnf += (f0[i] / sk) * (f0[i] / sk);
+        dny += (y[i] / sk) * (y[i] / sk);
+    }
+    dnf /= dn;
+    dny /= dn;
+    if (dnf <= 1e-10 || dny <= 1e-10 || !ws_finite(dnf) || !ws_finite(dny))
+        h = 1e-6;
+    else
+        h = 0.01 * sqrt(dny / dnf);
+    if (!(h > 0.0) || !ws_finite(h))
+        h = 1e-6;
+    h = fmin(h, hmax);
+    for (i = 0; i < n; i++)
+        y1[i] = y[i] + dir * h * f0[i];
+    r = f(ws_ode_stage_t(t0, 1.0, dir * h, t_end), y1, f1, user);
+    s[H_NFEV] += 1.0;
+    if (r < 0) {
+        *rc = WHEELSET_ECALLBACK;
+        return 0.0;
+    }
+    if (r > 0)
+        return dir * h; /* keep the small first guess */
+    for (i = 0; i < n; i++) {
+        double sk = atol + rtol * fabs(y[i]);
+        double d = (f1[i] - f0[i]) / sk;
+        der2 += d * d;
+    }
+    der2 = sqrt(der2 / dn) / h;
+    der12 = fmax(der2, sqrt(dnf));
+    if (!ws_finite(der12))
+        return dir * h;
+    if (der12 <= 1e-15)
+        h1 = fmax(1e-6, h * 1e-3);
+    else
+        h1 = pow(0.01 / der12, m->start_expo);
+    h = fmin(fmin(100.0 * h, h1), hmax);
+    return dir * h;
+}
+
+/* Writes a state at (t0, y0) towards t_end into s (dense: keep the dense
+ * output, for the stepping interface); f(t0, y0) and the starting step
+ * unless t_end == t0. */
+static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
+                 const double *y0, double t_end, const wheelset_rk45_opts *opts, double *s,
+                 int dense)
+{
+    ode_cfg c;
+    double *y, *f0, h;
+    size_t i;
+    int rc;
+
+    if (!f || !y0 || !s || n == 0 || ws_ode_work_len(m, n) == 0 || !ws_finite(t0)
+        || !ws_finite(t_end))
+        return WHEELSET_EINVAL;
+    for (i = 0; i < n; i++)
+        if (!ws_finite(y0[i]))
+            return WHEELSET_EINVAL;
+    if (read_opts(opts, &c) != WHEELSET_OK)
+        return WHEELSET_EINVAL;
+
+    s[H_MAGIC] = 0.0; /* not usable until the end */
+    s[H_N] = (double)n;
+    s[H_T] = t0;
+    s[H_TPREV] = t0;
+    s[H_H] = 0.0;
+    s[H_HLAST] = 0.0;
+    s[H_TEND] = t_end;
+    s[H_RTOL] = c.rtol;
+    s[H_ATOL] = c.atol;
+    s[H_HMIN] = c.h_min;
+    s[H_HMAX] = c.h_max;
+    s[H_MAXSTEPS] = c.max_steps;
+    s[H_NFEV] = 0.0;
+    s[H_NACC] = 0.0;
+    s[H_NREJ] = 0.0;
+    s[H_ERROLD] = WS_ODE_ERR_OLD_MIN2;
+    s[H_REJECTED] = 0.0;
+    s[H_DENSE] = dense ? 1.0 : 0.0;
+    s[H_HAVESTEP] = 0.0;
+    s[H_SPARE] = 0.0;
+    y = ws_ode_vec(s, n, WS_ODE_V_Y);
+    f0 = ws_ode_vec(s, n, WS_ODE_V_F0);
+    for (i = 0; i < n; i++)
+        y[i] = y0[i];
+    if (t_end != t0) {
+        rc = f(t0, y, f0, user);
+        s[H_NFEV] = 1.0;
+        if (rc != 0)
+            return WHEELSET_ECALLBACK;
+        for (i = 0; i < n; i++)
+            if (!ws_finite(f0[i]))
+                return WHEELSET_ECALLBACK;
+        if (c.h_init > 0.0) {
+            h = fmin(fmin(c.h_init, c.h_max), fabs(t_end - t0));
+            h = t_end > t0 ? h : -h;
+        } else {
+            h = initial_step(m, f, user, n, s, &rc);
+            if (rc != WHEELSET_OK)
+                return rc;
+        }
+        s[H_H] = h;
+    }
+    s[H_MAGIC] = m->magic;
+    return WHEELSET_OK;
+}
+
+int ws_ode_init(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
+                const double *y0, double t_end, const wheelset_rk45_opts *opts, double *state,
+                size_t state_len)
+{
+    size_t need = ws_ode_work_len(m, n);
+    if (state && state_len >= 1)
+        state[H_MAGIC] = 0.0; /* unusable after any error */
+    if (need == 0 || state_len < need)
+        return WHEELSET_EINVAL;
+    return start(m, f, user, n, t0, y0, t_end, opts, state, 1);
+}
+
+/* ------------------------------------------------- driver and stepping */
+
+static void copy(double *dst, const double *src, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        dst[i] = src[i];
+}
+
+int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, double *work,
+                 wheelset_rk45_stats *stats)
+{
+    int rc;
+
+    if (!t || !y || !work)
+        return WHEELSET_EINVAL;
+    rc = start(m, f, user, n, *t, y, t_end, opts, work, 0);
+    if (rc == WHEELSET_EINVAL)
+        return rc;
+    if (rc == WHEELSET_OK) {
+        const ws_ode_step_fn step = m->fn_step;
+        while (work[H_T] != t_end) {
+            rc = step(f, user, n, work);
+            if (rc != WHEELSET_OK)
+                break;
+        }
+    }
+    /* the last accepted point, also on failure */
+    *t = work[H_T];
+    copy(y, ws_ode_cvec(work, n, WS_ODE_V_Y), n);
+    write_stats(work, stats);
+    return rc;
+}
+
+int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *state, double *t,
+                double *y)
+{
+    size_t n = state_n(m, state);
+    int rc;
+    if (n == 0 || !f)
+        return WHEELSET_EINVAL;
+    rc = m->fn_step(f, user, n, state);
+    if (rc != WHEELSET_OK)
+        return rc;
+    if (t)
+        *t = state[H_T];
+    if (y)
+        copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
+    return WHEELSET_OK;
+}
+
+int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y,
+               wheelset_rk45_stats *stats)
+{
+    size_t n = state_n(m, state);
+    if (n == 0)
+        return WHEELSET_EINVAL;
+    if (t)
+        *t = state[H_T];
+    if (y)
+        copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
+    write_stats(state, stats);
+    return WHEELSET_OK;
+}
+
+/* -------------------------------------------------------- dense output */
+
+/* The interpolant of the last step at t (inside it; the end points exactly). */
+static void dense_eval(const ws_ode_method *m, const double *s, size_t n, double t, double *out)
+{
+    const double tp = s[H_TPREV], tc = s[H_T];
+    size_t i;
+    if (t == tc || s[H_HAVESTEP] == 0.0) {
+        copy(out, ws_ode_cvec(s, n, WS_ODE_V_Y), n);
+    } else if (t == tp) {
+        copy(out, ws_ode_cvec(s, n, m->v_r1), n);
+    } else {
+        const double th = (t - tp) / (tc - tp);
+        for (i = 0; i < n; i++)
+            out[i] = m->fn_dense(s, n, i, th);
+    }
+}
+
+/* 1 when t lies in the closed last step (or equals t when there is none). */
+static int in_last_step(const double *s, double t)
+{
+    const double tp = s[H_TPREV], tc = s[H_T];
+    if (s[H_HAVESTEP] == 0.0 || s[H_DENSE] == 0.0)
+        return t == tc;
+    return tc > tp ? (t >= tp && t <= tc) : (t <= tp && t >= tc);
+}
+
+int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *y)
+{
+    size_t n = state_n(m, state), i;
+    if (n == 0 || !y || !ws_finite(t) || !in_last_step(state, t))
+        return WHEELSET_EINVAL;
+    /* first pass: check, so that y stays untouched on failure */
+    if (t != state[H_T] && t != state[H_TPREV]) {
+        const double th = (t - state[H_TPREV]) / (state[H_T] - state[H_TPREV]);
+        for (i = 0; i < n; i++)
+            if (!ws_finite(m->fn_dense(state, n, i, th)))
+                return WHEELSET_EDOMAIN;
+    }
+    dense_eval(m, state, n, t, y);
+    return WHEELSET_OK;
+}
+
+/* -------------------------------------------------------------- events */
+
+static int sgn(double g)
+{
+    return (g > 0.0) - (g < 0.0);
+}
+
+/* g on the interpolant at t; EDOMAIN when the interpolant is not finite,
+ * ECALLBACK for a non-zero return or a non-finite value. */
+static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
+                   double t, double *val)
+{
+    double *scr = ws_ode_vec(s, n, m->v_scr);
+    double v = 0.0;
+    size_t i;
+    dense_eval(m, s, n, t, scr);
+    for (i = 0; i < n; i++)
+        if (!ws_finite(scr[i]))
+            return WHEELSET_EDOMAIN;
+    if (g(t, scr, &v, user) != 0 || !ws_finite(v))
+        return WHEELSET_ECALLBACK;
+    *val = v;
+    return WHEELSET_OK;
+}
+
+/* Root of g in (lo, hi], g(lo) of sign slo != 0, g(hi) of the other sign or
+ * 0: Illinois (modified regula falsi) with a bisection safeguard.  Returns
+ * the end of the final bracket on the far side of the sign change. */
+static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+                        void *user, double lo, double glo, double hi, double ghi, double *root)
+{
+    const double scale = fabs(s[H_T] - s[H_TPREV]);
+    const int slo = sgn(glo);
+    int side = 0, it;
+    double width_old = fabs(hi - lo);
+    for (it = 0; it < 200 && ghi != 0.0; it++) {
+        double tol = 1e-13 * scale + 4.0 * DBL_EPSILON * fmax(fabs(lo), fabs(hi));
+        double mid, gm, w = fabs(hi - lo);
+        int rc;
+        if (w <= tol)
+            break;
+        if (it % 4 == 3 && w > 0.5 * width_old)
+            mid = lo + 0.5 * (hi - lo); /* slow: bisect */
+        else
+            mid = hi - ghi * (hi - lo) / (ghi - glo);
+        if (it % 4 == 3)
+            width_old = w;
+        if (!((lo < mid && mid < hi) || (hi < mid && mid < lo)))
+            mid = lo + 0.5 * (hi - lo);
+        if (mid == lo || mid == hi)
+            break; /* adjacent doubles */
+        rc = event_g(m, s, n, g, user, mid, &gm);
+        if (rc != WHEELSET_OK)
+            return rc;
+        if (sgn(gm) == slo) {
+            lo = mid;
+            glo = gm;
+            if (side == -1)
+                ghi *= 0.5;
+            side = -1;
+        } else {
+            hi = mid;
+            ghi = gm;
+            if (side == 1)
+                glo *= 0.5;
+            side = 1;
+        }
+    }
+    *root = hi;
+    return WHEELSET_OK;
+}
+
+int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *user,
+                 int direction, double t_after, int *found, double *t_root, double *y_root)
+{
+    size_t n = state_n(m, state), j;
+    double tp, tc, dir, ta, ga, root;
+    int sa, rc;
+
+    if (n == 0 || !g || !found || !t_root || !y_root || !ws_finite(t_after))
+        return WHEELSET_EINVAL;
+    tp = state[H_TPREV];
+    tc = state[H_T];
+    if (state[H_HAVESTEP] == 0.0 || state[H_DENSE] == 0.0 || tp == tc) {
+        *found = 0;
+        return WHEELSET_OK;
+    }
+    dir = tc > tp ? 1.0 : -1.0;
+    ta = dir * (t_after - tp) < 0.0 ? tp : t_after;
+    if (dir * (ta - tc) >= 0.0) {
+        *found = 0;
+        return WHEELSET_OK;
+    }
+    rc = event_g(m, state, n, g, user, ta, &ga);
+    if (rc != WHEELSET_OK)
+        return rc;
+    sa = sgn(ga);
+    for (j = 1; j <= EVENT_SAMPLES; j++) {
+        double tb = j == EVENT_SAMPLES ? tc
+                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
+        double gb;
+        int sb;
+        if (dir * (tb - ta) <= 0.0)
+            continue;
+        rc = event_g(m, state, n, g, user, tb, &gb);
+        if (rc != WHEELSET_OK)
+            return rc;
+        sb = sgn(gb);
+        if (sa != 0 && sb != sa) {
+            int crossing = sa < 0 ? 1 : -1;
+            if (direction == 0 || (direction > 0) == (crossing > 0)) {
+                double *scr = ws_ode_vec(state, n, m->v_scr);
+                rc = event_refine(m, state, n, g, user, ta, ga, tb, gb, &root);
+                if (rc != WHEELSET_OK)
+                    return rc;
+                dense_eval(m, state, n, root, scr);
+                copy(y_root, scr, n);
+                *t_root = root;
+                *found = 1;
+                return WHEELSET_OK;
+            }
+        }
+        ta = tb;
+        ga = gb;
+        sa = sb;
+    }
+    *found = 0;
+    return WHEELSET_OK;
+}
