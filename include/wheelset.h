@@ -33,10 +33,13 @@
  *     conditions (3.1.6), (3.1.8), reported as flags (wheelset_domain,
  *     wheelset_contact_solve), not as errors.
  *   - Floating point: valid input raises no floating-point exception other
- *     than inexact (and underflow for tiny results).  Hostile input (huge or
- *     subnormal values) is rejected or handled without trapping on
- *     invalid, divide-by-zero or overflow wherever the library can tell in
- *     advance; see wheelset(3).
+ *     than inexact (and underflow for tiny results), so it runs with traps
+ *     enabled on invalid, divide-by-zero and overflow.  NaN and +-Inf
+ *     arguments are rejected without raising anything.  Finite hostile input
+ *     (|x| near DBL_MAX, or a model field that is 0 or subnormal) may raise
+ *     overflow, and in wheelset_cubic_coeffs divide-by-zero, before it is
+ *     rejected; the contract (a code, outputs untouched) still holds.  No
+ *     function sets errno (tests/test_fpe.c checks all of this).
  *
  * The header includes only <stddef.h> and compiles as C89, C99 and C++.
  */
