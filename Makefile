@@ -1,31 +1,52 @@
 # libwheelset - GNU Makefile
-#   make           static libwheelset.a and shared libwheelset.so.1
-#   make demo      build and run the hunting analysis of a standard wheelset
-#   make check     build and run the whole test suite (installs cmocka if needed)
+#   make            static build/libwheelset.a, shared build/libwheelset.so.1
+#                   (+ build/pkgconfig/wheelset.pc); fails when the header,
+#                   src/wheelset.map and the exported symbols disagree
+#   make demo       build and run the hunting analysis of a standard wheelset
+#   make check      build and run the whole test suite (installs cmocka if needed)
+#   make install / make uninstall   (PREFIX, DESTDIR, LIBDIR, INCLUDEDIR, MANDIR, PKGCONFIGDIR)
 #   make clean
+#   packaging targets (mk/packaging.mk): check-symbols, map, check-man,
+#   check-abi, abi-baseline, amalgamation, check-python, cross, armhf
 # Knobs: CC (e.g. CC=clang), BUILD (output directory, default build),
 # CFLAGS_EXTRA (added to every compile), LDFLAGS_EXTRA (added to every link),
 # TEST_LDLIBS (extra libraries for the test programs; target-specific
-# values are fine, e.g. $(BUILD)/tests/test_threads: TEST_LDLIBS = -pthread).
+# values are fine, e.g. $(BUILD)/tests/test_threads: TEST_LDLIBS = -pthread),
+# NM, READELF (binutils used by check-symbols).
 
 CC      ?= cc
 AR      ?= ar
+NM      ?= nm
+READELF ?= readelf
 BUILD   ?= build
 WARN    := -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror
 CSTD    := -std=c99
 # -ffp-contract=off: the same results on every compiler and target; never -ffast-math.
 OPT     := -O2 -g -ffp-contract=off
-CFLAGS  := $(CSTD) $(OPT) $(WARN) -fPIC -fvisibility=hidden $(CFLAGS_EXTRA)
+# Only what the header marks WHEELSET_API is visible (and the version script
+# src/wheelset.map exports exactly that); the static objects are built with
+# the compiler's default code model, the shared ones with -fPIC.
+CFLAGS  := $(CSTD) $(OPT) $(WARN) -fvisibility=hidden $(CFLAGS_EXTRA)
 CPPFLAGS := -Iinclude
 
-SOVERSION := 1
-VERSION   := 1.0.0
+# The version comes from the header (its WHEELSET_VERSION_* macros), once.
+ws_hdr_version = $(shell sed -n 's/^\#define WHEELSET_VERSION_$(1)[[:space:]]*\([0-9][0-9]*\).*/\1/p' include/wheelset.h)
+VERSION_MAJOR := $(call ws_hdr_version,MAJOR)
+VERSION_MINOR := $(call ws_hdr_version,MINOR)
+VERSION_PATCH := $(call ws_hdr_version,PATCH)
+SOVERSION := $(VERSION_MAJOR)
+VERSION   := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
 
-LIB_SRC := $(wildcard src/*.c)
-LIB_OBJ := $(patsubst src/%.c,$(BUILD)/obj/%.o,$(LIB_SRC))
+LIB_SRC    := $(wildcard src/*.c)
+LIB_HDR    := $(wildcard src/*.h)
+STATIC_OBJ := $(patsubst src/%.c,$(BUILD)/obj/static/%.o,$(LIB_SRC))
+SHARED_OBJ := $(patsubst src/%.c,$(BUILD)/obj/shared/%.o,$(LIB_SRC))
+LIB_OBJ    := $(STATIC_OBJ)
+MAPFILE := src/wheelset.map
 STATIC  := $(BUILD)/libwheelset.a
 SHARED  := $(BUILD)/libwheelset.so.$(VERSION)
 SONAME  := libwheelset.so.$(SOVERSION)
+PCFILE  := $(BUILD)/pkgconfig/wheelset.pc
 
 TEST_SRC    := $(wildcard tests/test_*.c)
 TEST_BIN    := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
@@ -35,31 +56,62 @@ TEST_CFLAGS := $(CSTD) -O2 -g -ffp-contract=off $(WARN) $(CFLAGS_EXTRA)
 
 DEMO := $(BUILD)/examples/demo
 
-.PHONY: all demo check check-header clean
-all: $(STATIC) $(BUILD)/$(SONAME)
+# Installation directories (GNU conventions; DESTDIR is prepended on install).
+PREFIX       ?= /usr/local
+LIBDIR       ?= $(PREFIX)/lib
+INCLUDEDIR   ?= $(PREFIX)/include
+MANDIR       ?= $(PREFIX)/share/man
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+MAN_PAGES    := $(wildcard man/man3/*.3)
 
-$(BUILD)/obj/%.o: src/%.c include/wheelset.h src/internal.h
+.PHONY: all demo check check-header check-symbols install uninstall clean FORCE
+all: $(STATIC) $(BUILD)/$(SONAME) $(PCFILE) check-symbols
+
+$(BUILD)/obj/static/%.o: src/%.c include/wheelset.h $(LIB_HDR)
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
-$(STATIC): $(LIB_OBJ)
+$(BUILD)/obj/shared/%.o: src/%.c include/wheelset.h $(LIB_HDR)
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -fPIC -c $< -o $@
+
+$(STATIC): $(STATIC_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@
 	$(AR) rcs $@ $^
 
-$(SHARED): $(LIB_OBJ)
-	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined $(LDFLAGS_EXTRA) -o $@ $^ -lm
+$(SHARED): $(SHARED_OBJ) $(MAPFILE)
+	$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--version-script=$(MAPFILE) -Wl,--no-undefined \
+	    $(LDFLAGS_EXTRA) -o $@ $(SHARED_OBJ) -lm
 
 $(BUILD)/$(SONAME): $(SHARED)
 	ln -sf libwheelset.so.$(VERSION) $@
 	ln -sf $(SONAME) $(BUILD)/libwheelset.so
+
+# The header, the version script and the shared library's exports must name
+# the same functions; see scripts/check-symbols.sh (`make map` adds new
+# header functions to the map's newest node).
+check-symbols: $(BUILD)/$(SONAME) $(STATIC)
+	@NM="$(NM)" READELF="$(READELF)" sh scripts/check-symbols.sh include/wheelset.h $(MAPFILE) $(SHARED) $(STATIC)
+
+# pkg-config file, regenerated on every build for the current PREFIX/LIBDIR/
+# INCLUDEDIR: paths under PREFIX are written relative to ${prefix}; DESTDIR
+# never enters it.
+ws_pc_rel = $(patsubst $(PREFIX)/%,$${prefix}/%,$(1))
+$(PCFILE): pkgconfig/wheelset.pc.in FORCE
+	@mkdir -p $(dir $@)
+	@sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(call ws_pc_rel,$(LIBDIR))|g' \
+	    -e 's|@INCLUDEDIR@|$(call ws_pc_rel,$(INCLUDEDIR))|g' -e 's|@VERSION@|$(VERSION)|g' \
+	    pkgconfig/wheelset.pc.in > $@.tmp
+	@if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv -f $@.tmp $@; fi
+FORCE:
 
 $(BUILD)/examples/%: examples/%.c $(STATIC) include/wheelset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(TEST_CFLAGS) $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
 
 demo: $(DEMO)
-	./$(DEMO)
+	$(DEMO)
 
 $(BUILD)/tests/oracle/%.o: tests/oracle/%.c tests/oracle/*.h
 	@mkdir -p $(dir $@)
@@ -82,6 +134,30 @@ check-header:
 	    $(CXX) -std=$$std $(HDR_FLAGS) -x c++ - || exit 1; done; \
 	    else echo "check-header: no C++ compiler ($(CXX)), C++ skipped"; fi
 	@echo "check-header: wheelset.h compiles alone as C89, C99, C11, C++98, C++17"
+
+# Install: the header, both libraries with the soname links, the pkg-config
+# file and the man pages (each function name a link to its page).
+install: all
+	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR) $(DESTDIR)$(MANDIR)/man3
+	install -m 644 include/wheelset.h $(DESTDIR)$(INCLUDEDIR)/wheelset.h
+	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libwheelset.a
+	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libwheelset.so.$(VERSION)
+	ln -sf libwheelset.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libwheelset.so
+	install -m 644 $(PCFILE) $(DESTDIR)$(PKGCONFIGDIR)/wheelset.pc
+	$(if $(MAN_PAGES),install -m 644 $(MAN_PAGES) $(DESTDIR)$(MANDIR)/man3/)
+	@sh scripts/man-links.sh $(MAN_PAGES) | while read name page; do \
+	    echo "ln -sf $$page $(DESTDIR)$(MANDIR)/man3/$$name"; \
+	    ln -sf $$page "$(DESTDIR)$(MANDIR)/man3/$$name" || exit 1; done
+
+uninstall:
+	rm -f $(DESTDIR)$(INCLUDEDIR)/wheelset.h
+	rm -f $(DESTDIR)$(LIBDIR)/libwheelset.a $(DESTDIR)$(LIBDIR)/libwheelset.so.$(VERSION) \
+	    $(DESTDIR)$(LIBDIR)/$(SONAME) $(DESTDIR)$(LIBDIR)/libwheelset.so
+	rm -f $(DESTDIR)$(PKGCONFIGDIR)/wheelset.pc
+	rm -f $(patsubst man/man3/%,$(DESTDIR)$(MANDIR)/man3/%,$(MAN_PAGES))
+	@sh scripts/man-links.sh $(MAN_PAGES) | while read name page; do \
+	    rm -f "$(DESTDIR)$(MANDIR)/man3/$$name"; done
 
 # Fragments in mk/*.mk add targets (packaging, reliability, ...); a fragment
 # that wants a step in `make check` appends its target to CHECK_EXTRA, which

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# CI step: packaging, ABI, man pages, bindings and embedded builds
+# (make packaging-check).  Installs what it needs with apt-get on a fresh
+# Debian (run as root), then runs, with every tool required:
+#   check-symbols  header = src/wheelset.map = exports (soname, version nodes)
+#   check-header   wheelset.h alone as C89, C99, C11, C++98, C++17
+#   check-imports  the shared library needs libm only
+#   check-man      a man page per function, prototypes = header, mandoc -Tlint clean
+#   check-abi      abidiff --no-added-syms against abi/libwheelset.abi
+#   check-gates    each of these checks rejects a deliberately broken input
+#   check-install  DESTDIR install, pkg-config consumer (shared, static), uninstall
+#   check-amalgamation  build/amalgamation/wheelset.c alone: demo + whole test suite
+#   check-python   the ctypes binding's tests
+#   check-changelog  an ABI: line per release
+#   cross          Cortex-M4 objects: .text per object, libm only
+#   armhf          armhf build, demo under qemu-arm = native demo to 1e-12
+# A step whose Debian package has no installation candidate is reported as
+# SKIPPED (never silently); a tool that is missing otherwise fails the step.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$(date +%s)
+export DEBIAN_FRONTEND=noninteractive
+
+base=(make gcc libc6-dev pkg-config python3 libcmocka-dev)
+declare -A step_pkgs=(
+    [check-man]="mandoc"
+    [check-abi]="abigail-tools"
+    [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi"
+    [armhf]="gcc-arm-linux-gnueabihf libc6-dev-armhf-cross qemu-user"
+)
+steps=(all check-header check-imports check-man check-abi check-gates check-install check-amalgamation
+       check-python check-changelog cross armhf)
+
+echo "== packaging: apt-get update"
+apt-get update -qq
+available() { # a candidate version to install (no grep -q on a pipe: pipefail)
+    local c
+    c=$(apt-cache policy "$1" 2>/dev/null | sed -n 's/^ *Candidate: *//p')
+    [ -n "$c" ] && [ "$c" != "(none)" ]
+}
+want=("${base[@]}")
+declare -A skip=()
+for s in "${!step_pkgs[@]}"; do
+    for p in ${step_pkgs[$s]}; do
+        if available "$p"; then want+=("$p"); else skip[$s]="$p"; fi
+    done
+done
+need=()
+for p in "${want[@]}"; do
+    st=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+    [ "$st" = "install ok installed" ] || need+=("$p")
+done
+t0=$(date +%s)
+if [ ${#need[@]} -gt 0 ]; then
+    echo "== packaging: apt-get install ${need[*]}"
+    apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
+fi
+echo "== packaging: packages ready in $(( $(date +%s) - t0 )) s"
+
+run=()
+for s in "${steps[@]}"; do
+    if [ -n "${skip[$s]:-}" ]; then
+        echo "== packaging: SKIPPED $s: Debian package ${skip[$s]} has no installation candidate here"
+    else
+        run+=("$s")
+    fi
+done
+
+echo "== packaging: make packaging-check steps: ${run[*]}"
+export WHEELSET_REQUIRE_TOOLS=1 WHEELSET_AMALG_SUITE=1
+build=${BUILD:-build/ci-packaging}
+rm -rf "$build"
+make --no-print-directory -s BUILD="$build" CC="${CC:-gcc}" "${run[@]}"
+echo "== packaging: passed (${#run[@]} steps, ${#skip[@]} skipped) in $(( $(date +%s) - start )) s"

@@ -1,0 +1,654 @@
+"""wheelset - Python binding of libwheelset (ctypes, standard library only).
+
+Loads the shared library by its soname, libwheelset.so.1 (the runtime name,
+not the development symlink libwheelset.so), from the dynamic loader's
+search path, or from a directory named by WHEELSET_LIBRARY_PATH, or the file
+named by WHEELSET_LIBRARY.  Every C function that returns an error code is
+wrapped so that a failure raises WheelsetError (a subclass per code) whose
+message is wheelset_strerror's; outputs come back as return values.
+
+    import wheelset
+    g = wheelset.Geometry(R=0.46, alpha=math.atan(1 / 40), r=0.3, d=0.75, v=30.0)
+    m = wheelset.model_from_geometry(g)
+    wheelset.omega(m), wheelset.period(m, 0.01), wheelset.field_X(m, 0.01, 0.0)
+    t, y, stats = wheelset.rk45(lambda t, y: [y[1], -y[0]], [1.0, 0.0], 0.0, 3.14)
+
+Functions the loaded library lacks (an older 1.x) raise NotImplementedError.
+Units and meaning as in wheelset.h and wheelset(3).
+"""
+
+import ctypes
+import os
+
+__all__ = [
+    'Geometry', 'Model', 'Contact', 'Cubic', 'Rk45Opts', 'Rk45Stats',
+    'WheelsetError', 'InvalidArgument', 'DomainError', 'SingularError', 'StepError',
+    'MaxStepsError', 'CallbackError', 'NoConvergence', 'OutsideDomain',
+    'version', 'strerror', 'available',
+    'model_from_geometry', 'model_check', 'contact_solve',
+    'speed_S', 'field_X', 'field_Z', 'field_Y',
+    'omega', 'omega_klingel', 'omega_lorant', 'cubic_coeffs',
+    'energy', 'kinetic', 'potential', 'momentum', 'hamiltonian', 'hamilton_eqs',
+    'lagrangian', 'beta', 'approx_psi',
+    'domain', 'apex_curve', 'base_curve', 'saddles',
+    'invariant', 'period', 'wavelength', 'max_amplitude', 'equivalent_conicity',
+    'kinematic_conicity',
+    'rk4', 'rk45', 'dop853', 'Stepper',
+]
+
+SONAME = 'libwheelset.so.1'
+ABI_MAJOR = 1
+
+OK = 0
+EINVAL = -1
+EDOMAIN = -2
+ESINGULAR = -3
+ESTEP = -4
+EMAXSTEPS = -5
+ECALLBACK = -6
+ENOCONV = -7
+
+CONTACT_APEX_OK = 1
+CONTACT_BASE_OK = 2
+DOMAIN_TANGENT = 1
+DOMAIN_APEX = 2
+DOMAIN_BASE = 4
+DOMAIN_REGULAR = 8
+DOMAIN_PHYSICAL = DOMAIN_TANGENT | DOMAIN_APEX | DOMAIN_BASE
+
+
+def _load():
+    path = os.environ.get('WHEELSET_LIBRARY')
+    if not path:
+        d = os.environ.get('WHEELSET_LIBRARY_PATH')
+        path = os.path.join(d, SONAME) if d else SONAME
+    return ctypes.CDLL(path)
+
+
+_lib = _load()
+# the file actually loaded (for diagnostics and the tests)
+library_path = _lib._name
+
+# ------------------------------------------------------------------ structs
+
+
+class _Struct(ctypes.Structure):
+    def __repr__(self):
+        return '%s(%s)' % (type(self).__name__, ', '.join(
+            '%s=%r' % (f[0], getattr(self, f[0])) for f in self._fields_))
+
+    def __eq__(self, other):
+        return type(self) is type(other) and all(
+            getattr(self, f[0]) == getattr(other, f[0]) for f in self._fields_)
+
+    __hash__ = None
+
+
+class Geometry(_Struct):
+    """Physical geometry, SI units: R [m], alpha [rad], r [m], d [m], v [m/s]."""
+    _fields_ = [(n, ctypes.c_double) for n in ('R', 'alpha', 'r', 'd', 'v')]
+
+
+class Model(_Struct):
+    """Dimensionless model (2.3.27), (2.3.64): h, k, l [1], V [1/s]."""
+    _fields_ = [(n, ctypes.c_double) for n in ('h', 'k', 'l', 'V')]
+
+
+class Contact(_Struct):
+    """Contact geometry of a state; lengths in units of d."""
+    _fields_ = [(n, ctypes.c_double) for n in (
+        'y', 'z', 'chi_l', 'chi_r', 'xi_l', 'xi_r', 'gamma_l', 'gamma_r',
+        'phidelta_l', 'phidelta_r')] + [('flags', ctypes.c_uint)]
+
+
+class Cubic(_Struct):
+    """Taylor coefficients of X at the origin and the oscillator constants."""
+    _fields_ = [(n, ctypes.c_double) for n in (
+        'a01', 'b10', 'a03', 'a21', 'b30', 'b12', 'omega2', 'mu', 'nu')]
+
+
+class Rk45Opts(_Struct):
+    """Options of wheelset_rk45 / wheelset_dop853 (size set automatically)."""
+    _fields_ = [('size', ctypes.c_size_t), ('rtol', ctypes.c_double),
+                ('atol', ctypes.c_double), ('h_init', ctypes.c_double),
+                ('h_min', ctypes.c_double), ('h_max', ctypes.c_double),
+                ('max_steps', ctypes.c_size_t)]
+
+
+class Rk45Stats(_Struct):
+    """Statistics of an adaptive integration."""
+    _fields_ = [('size', ctypes.c_size_t), ('nfev', ctypes.c_size_t),
+                ('naccept', ctypes.c_size_t), ('nreject', ctypes.c_size_t),
+                ('h_last', ctypes.c_double)]
+
+# ------------------------------------------------------------------- errors
+
+
+class WheelsetError(Exception):
+    """A libwheelset function failed; .code is the WHEELSET_E* code,
+    .function the C function, the message wheelset_strerror(code)."""
+
+    def __init__(self, code, function=None):
+        self.code = code
+        self.function = function
+        self.strerror = strerror(code)
+        super().__init__('%s: %s (%d)' % (function, self.strerror, code) if function
+                         else '%s (%d)' % (self.strerror, code))
+
+
+class InvalidArgument(WheelsetError, ValueError):
+    """WHEELSET_EINVAL: NULL, NaN/Inf or a non-physical parameter."""
+
+
+class DomainError(WheelsetError, ValueError):
+    """WHEELSET_EDOMAIN: state outside the model's domain, or overflow."""
+
+
+class SingularError(WheelsetError, ArithmeticError):
+    """WHEELSET_ESINGULAR: a denominator of the model vanishes."""
+
+
+class StepError(WheelsetError, ArithmeticError):
+    """WHEELSET_ESTEP: step size underflow."""
+
+
+class MaxStepsError(WheelsetError, RuntimeError):
+    """WHEELSET_EMAXSTEPS: step limit reached."""
+
+
+class CallbackError(WheelsetError, RuntimeError):
+    """WHEELSET_ECALLBACK: the right-hand side (or event function) failed."""
+
+
+class NoConvergence(WheelsetError, ArithmeticError):
+    """WHEELSET_ENOCONV: an iteration or quadrature did not converge."""
+
+
+class OutsideDomain(Exception):
+    """Raise it in a right-hand side to ask the adaptive integrator for a
+    smaller step (the C callback returns +1)."""
+
+
+_ERRORS = {EINVAL: InvalidArgument, EDOMAIN: DomainError, ESINGULAR: SingularError,
+           ESTEP: StepError, EMAXSTEPS: MaxStepsError, ECALLBACK: CallbackError,
+           ENOCONV: NoConvergence}
+
+
+def _raise(rc, function):
+    raise _ERRORS.get(rc, WheelsetError)(rc, function)
+
+# ------------------------------------------------------------------ binding
+
+_D = ctypes.c_double
+_PD = ctypes.POINTER(ctypes.c_double)
+_I = ctypes.c_int
+_PI = ctypes.POINTER(ctypes.c_int)
+_U = ctypes.c_uint
+_PU = ctypes.POINTER(ctypes.c_uint)
+_SZ = ctypes.c_size_t
+_VP = ctypes.c_void_p
+_P = ctypes.POINTER
+_RHS = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_double, _PD, _PD, ctypes.c_void_p)
+_EVENT = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_double, _PD, _PD, ctypes.c_void_p)
+
+_missing = []
+
+
+def _bind(name, restype, *argtypes):
+    try:
+        f = getattr(_lib, 'wheelset_' + name)
+    except AttributeError:
+        _missing.append(name)
+        return None
+    f.restype = restype
+    f.argtypes = list(argtypes)
+    return f
+
+
+_c = {}
+for _name, _res, _args in [
+    ('version', _I, ()),
+    ('strerror', ctypes.c_char_p, (_I,)),
+    ('model_from_geometry', _I, (_P(Geometry), _P(Model))),
+    ('model_check', _I, (_P(Model),)),
+    ('contact_solve', _I, (_P(Model), _D, _D, _P(Contact))),
+    ('speed_S', _I, (_P(Model), _D, _D, _PD)),
+    ('field_X', _I, (_P(Model), _D, _D, _PD)),
+    ('field_Z', _I, (_P(Model), _D, _D, _PD)),
+    ('field_Y', _I, (_P(Model), _PD, _PD)),
+    ('omega', _I, (_P(Model), _PD)),
+    ('omega_klingel', _I, (_P(Geometry), _PD)),
+    ('omega_lorant', _I, (_P(Geometry), _PD)),
+    ('cubic_coeffs', _I, (_P(Model), _P(Cubic))),
+    ('energy', _I, (_P(Cubic), _D, _D, _PD)),
+    ('kinetic', _I, (_P(Cubic), _D, _D, _PD)),
+    ('potential', _I, (_P(Cubic), _D, _PD)),
+    ('momentum', _I, (_P(Cubic), _D, _D, _PD)),
+    ('hamiltonian', _I, (_P(Cubic), _D, _D, _PD)),
+    ('hamilton_eqs', _I, (_P(Cubic), _D, _D, _PD)),
+    ('lagrangian', _I, (_P(Cubic), _D, _D, _PD)),
+    ('beta', _I, (_P(Cubic), _D, _PD)),
+    ('approx_psi', _I, (_P(Cubic), _D, _D, _PD)),
+    ('domain', _I, (_P(Model), _D, _D, _PU)),
+    ('apex_curve', _I, (_P(Model), _D, _I, _PD)),
+    ('base_curve', _I, (_P(Model), _D, _I, _PD)),
+    ('saddles', _I, (_P(Model), _PD, _PI)),
+    ('invariant', _I, (_P(Model), _D, _D, _PD)),
+    ('period', _I, (_P(Model), _D, _PD)),
+    ('wavelength', _I, (_P(Geometry), _D, _PD)),
+    ('max_amplitude', _I, (_P(Model), _PD)),
+    ('equivalent_conicity', _I, (_P(Geometry), _PD)),
+    ('kinematic_conicity', _I, (_P(Geometry), _D, _PD)),
+    ('rk4_work_len', _SZ, (_SZ,)),
+    ('rk4_step', _I, (_RHS, _VP, _SZ, _D, _D, _PD, _PD)),
+    ('rk4', _I, (_RHS, _VP, _SZ, _D, _D, _SZ, _PD, _PD)),
+    ('rk45_work_len', _SZ, (_SZ,)),
+    ('rk45', _I, (_RHS, _VP, _SZ, _PD, _D, _PD, _P(Rk45Opts), _PD, _P(Rk45Stats))),
+    ('rk45_init', _I, (_RHS, _VP, _SZ, _D, _PD, _D, _P(Rk45Opts), _PD, _SZ)),
+    ('rk45_step', _I, (_RHS, _VP, _PD, _PD, _PD)),
+    ('rk45_get', _I, (_PD, _PD, _PD, _P(Rk45Stats))),
+    ('rk45_dense', _I, (_PD, _D, _PD)),
+    ('rk45_event', _I, (_PD, _EVENT, _VP, _I, _D, _PI, _PD, _PD)),
+    ('dop853_work_len', _SZ, (_SZ,)),
+    ('dop853', _I, (_RHS, _VP, _SZ, _PD, _D, _PD, _P(Rk45Opts), _PD, _P(Rk45Stats))),
+    ('dop853_init', _I, (_RHS, _VP, _SZ, _D, _PD, _D, _P(Rk45Opts), _PD, _SZ)),
+    ('dop853_step', _I, (_RHS, _VP, _PD, _PD, _PD)),
+    ('dop853_get', _I, (_PD, _PD, _PD, _P(Rk45Stats))),
+    ('dop853_dense', _I, (_PD, _D, _PD)),
+    ('dop853_event', _I, (_PD, _EVENT, _VP, _I, _D, _PI, _PD, _PD)),
+]:
+    _c[_name] = _bind(_name, _res, *_args)
+
+# The library's own right-hand sides, usable as f in the integrators with
+# model=...: they run in C, without a Python call per evaluation.
+_BUILTIN_RHS = {}
+for _name in ('X', 'Z', 'Y', 'XT'):
+    _f = getattr(_lib, 'wheelset_rhs_' + _name, None)
+    if _f is not None:
+        _BUILTIN_RHS[_name] = ctypes.cast(_f, _RHS)
+    else:
+        _missing.append('rhs_' + _name)
+
+
+def available():
+    """Names (without wheelset_) of the bound functions the library has."""
+    return sorted(n for n, f in _c.items() if f is not None) + \
+        sorted('rhs_' + n for n in _BUILTIN_RHS)
+
+
+def _fn(name):
+    f = _c.get(name)
+    if f is None:
+        raise NotImplementedError('wheelset_%s is not in %s' % (name, library_path))
+    return f
+
+
+def _call(name, *args):
+    rc = _fn(name)(*args)
+    if rc != OK:
+        _raise(rc, 'wheelset_' + name)
+
+
+def _out1(name, *args):
+    out = ctypes.c_double()
+    _call(name, *(args + (ctypes.byref(out),)))
+    return out.value
+
+
+def _outn(name, n, *args):
+    out = (ctypes.c_double * n)()
+    _call(name, *(args + (out,)))
+    return tuple(out)
+
+
+def _model(m):
+    if not isinstance(m, Model):
+        raise TypeError('expected wheelset.Model, got %s' % type(m).__name__)
+    return ctypes.byref(m)
+
+
+def _geometry(g):
+    if not isinstance(g, Geometry):
+        raise TypeError('expected wheelset.Geometry, got %s' % type(g).__name__)
+    return ctypes.byref(g)
+
+
+def _cubic(c):
+    if not isinstance(c, Cubic):
+        raise TypeError('expected wheelset.Cubic, got %s' % type(c).__name__)
+    return ctypes.byref(c)
+
+# ------------------------------------------------------------- the library
+
+
+def version():
+    """10000*major + 100*minor + patch of the loaded library."""
+    return _fn('version')()
+
+
+def strerror(code):
+    """wheelset_strerror(code) as a str."""
+    return _fn('strerror')(code).decode('utf-8', 'replace')
+
+
+if version() // 10000 != ABI_MAJOR:
+    raise ImportError('%s is version %d, this binding needs %d.x'
+                      % (library_path, version(), ABI_MAJOR))
+
+
+def model_from_geometry(g=None, **kw):
+    """Model of a Geometry (or of keyword arguments R, alpha, r, d, v)."""
+    if g is None:
+        g = Geometry(**kw)
+    m = Model()
+    _call('model_from_geometry', _geometry(g), ctypes.byref(m))
+    return m
+
+
+def model_check(m):
+    """Raises InvalidArgument unless m is physical."""
+    _call('model_check', _model(m))
+
+
+def contact_solve(m, psi, theta):
+    c = Contact()
+    _call('contact_solve', _model(m), psi, theta, ctypes.byref(c))
+    return c
+
+
+def speed_S(m, psi, theta):
+    return _out1('speed_S', _model(m), psi, theta)
+
+
+def field_X(m, psi, theta):
+    """(dpsi/dt, dtheta/dt) [1/s]."""
+    return _outn('field_X', 2, _model(m), psi, theta)
+
+
+def field_Z(m, psi, theta):
+    """(dpsi/dtau, dtheta/dtau)."""
+    return _outn('field_Z', 2, _model(m), psi, theta)
+
+
+def field_Y(m, q):
+    """dq/dt for q = (x/d, phi, psi, theta)."""
+    q = (ctypes.c_double * 4)(*q)
+    return _outn('field_Y', 4, _model(m), q)
+
+
+def omega(m):
+    return _out1('omega', _model(m))
+
+
+def omega_klingel(g):
+    return _out1('omega_klingel', _geometry(g))
+
+
+def omega_lorant(g):
+    return _out1('omega_lorant', _geometry(g))
+
+
+def cubic_coeffs(m):
+    c = Cubic()
+    _call('cubic_coeffs', _model(m), ctypes.byref(c))
+    return c
+
+
+def energy(c, psi, psidot):
+    return _out1('energy', _cubic(c), psi, psidot)
+
+
+def kinetic(c, psi, psidot):
+    return _out1('kinetic', _cubic(c), psi, psidot)
+
+
+def potential(c, psi):
+    return _out1('potential', _cubic(c), psi)
+
+
+def momentum(c, psi, psidot):
+    return _out1('momentum', _cubic(c), psi, psidot)
+
+
+def hamiltonian(c, psi, p):
+    return _out1('hamiltonian', _cubic(c), psi, p)
+
+
+def hamilton_eqs(c, psi, p):
+    """(dpsi/dt, dp/dt)."""
+    return _outn('hamilton_eqs', 2, _cubic(c), psi, p)
+
+
+def lagrangian(c, psi, psidot):
+    return _out1('lagrangian', _cubic(c), psi, psidot)
+
+
+def beta(c, A):
+    return _out1('beta', _cubic(c), A)
+
+
+def approx_psi(c, A, t):
+    return _out1('approx_psi', _cubic(c), A, t)
+
+
+def domain(m, psi, theta):
+    """The DOMAIN_* flags that hold at (psi, theta)."""
+    flags = ctypes.c_uint()
+    _call('domain', _model(m), psi, theta, ctypes.byref(flags))
+    return flags.value
+
+
+def apex_curve(m, psi, branch=1):
+    return _out1('apex_curve', _model(m), psi, branch)
+
+
+def base_curve(m, psi, branch=1):
+    return _out1('base_curve', _model(m), psi, branch)
+
+
+def saddles(m):
+    """() or (-psi_s, psi_s)."""
+    psi = (ctypes.c_double * 2)()
+    count = ctypes.c_int()
+    _call('saddles', _model(m), psi, ctypes.byref(count))
+    return tuple(psi[:count.value])
+
+
+def invariant(m, psi, theta):
+    return _out1('invariant', _model(m), psi, theta)
+
+
+def period(m, A):
+    """Exact period [s] of the orbit through (A, 0)."""
+    return _out1('period', _model(m), A)
+
+
+def wavelength(g, A):
+    """Kinematic wavelength [m] at yaw amplitude A."""
+    return _out1('wavelength', _geometry(g), A)
+
+
+def max_amplitude(m):
+    return _out1('max_amplitude', _model(m))
+
+
+def equivalent_conicity(g):
+    return _out1('equivalent_conicity', _geometry(g))
+
+
+def kinematic_conicity(g, A):
+    return _out1('kinematic_conicity', _geometry(g), A)
+
+# ------------------------------------------------------------- integrators
+
+
+class _Rhs(object):
+    """A right-hand side for the C integrators: a Python callable
+    f(t, y) -> sequence of n derivatives, or the name of one of the
+    library's own ('X', 'Z', 'Y', 'XT', with model=)."""
+
+    def __init__(self, f, n, model=None):
+        self.error = None
+        if isinstance(f, str):
+            if f not in _BUILTIN_RHS:
+                raise ValueError('no built-in right-hand side %r (have %s)'
+                                 % (f, ', '.join(sorted(_BUILTIN_RHS))))
+            if not isinstance(model, Model):
+                raise TypeError('the built-in right-hand side %r needs model=Model' % f)
+            self.model = model   # keeps the struct alive
+            self.cfunc = _BUILTIN_RHS[f]
+            self.user = ctypes.cast(ctypes.pointer(model), ctypes.c_void_p)
+            return
+        if not callable(f):
+            raise TypeError('f must be callable or one of %s' % ', '.join(sorted(_BUILTIN_RHS)))
+        self.f = f
+        self.n = n
+        self.user = None
+
+        def trampoline(t, y, dydt, user):
+            try:
+                d = self.f(t, y[:self.n])
+                if len(d) != self.n:
+                    raise ValueError('right-hand side returned %d values, expected %d'
+                                     % (len(d), self.n))
+                for i in range(self.n):
+                    dydt[i] = float(d[i])
+                return 0
+            except OutsideDomain:
+                return 1
+            except BaseException as e:  # re-raised after the C call returns
+                if self.error is None:
+                    self.error = e
+                return -1
+        self.cfunc = _RHS(trampoline)
+
+    def check(self, rc, name):
+        if rc == OK:
+            return
+        if self.error is not None:
+            e, self.error = self.error, None
+            raise e from _ERRORS.get(rc, WheelsetError)(rc, 'wheelset_' + name)
+        _raise(rc, 'wheelset_' + name)
+
+
+def _vec(y):
+    y = [float(v) for v in y]
+    if not y:
+        raise ValueError('empty state')
+    return (ctypes.c_double * len(y))(*y)
+
+
+def _opts(rtol, atol, h_init, h_min, h_max, max_steps):
+    return Rk45Opts(ctypes.sizeof(Rk45Opts), rtol, atol, h_init, h_min, h_max, max_steps)
+
+
+def rk4(f, y0, t0, t1, nsteps, model=None):
+    """Classic RK4 with nsteps fixed steps from t0 to t1; returns y(t1)."""
+    y = _vec(y0)
+    n = len(y)
+    work = (ctypes.c_double * _fn('rk4_work_len')(n))()
+    rhs = _Rhs(f, n, model)
+    rhs.check(_fn('rk4')(rhs.cfunc, rhs.user, n, t0, t1, nsteps, y, work), 'rk4')
+    return list(y)
+
+
+def _adaptive(method, f, y0, t0, t_end, model, rtol, atol, h_init, h_min, h_max, max_steps):
+    y = _vec(y0)
+    n = len(y)
+    work = (ctypes.c_double * _fn(method + '_work_len')(n))()
+    rhs = _Rhs(f, n, model)
+    t = ctypes.c_double(t0)
+    opts = _opts(rtol, atol, h_init, h_min, h_max, max_steps)
+    stats = Rk45Stats(size=ctypes.sizeof(Rk45Stats))
+    rc = _fn(method)(rhs.cfunc, rhs.user, n, ctypes.byref(t), t_end, y, ctypes.byref(opts),
+                     work, ctypes.byref(stats))
+    rhs.check(rc, method)
+    return t.value, list(y), stats
+
+
+def rk45(f, y0, t0, t_end, model=None, rtol=1e-6, atol=1e-6, h_init=0.0, h_min=0.0,
+         h_max=0.0, max_steps=0):
+    """Dormand-Prince 5(4) from (t0, y0) to t_end; returns (t, y, Rk45Stats).
+
+    f(t, y) returns the n derivatives; raising OutsideDomain asks for a
+    smaller step, any other exception stops the integration and is re-raised
+    (chained to the CallbackError).  f may also be 'X', 'Z', 'Y' or 'XT' with
+    model=Model: the library's own fields, evaluated in C."""
+    return _adaptive('rk45', f, y0, t0, t_end, model, rtol, atol, h_init, h_min, h_max,
+                     max_steps)
+
+
+def dop853(f, y0, t0, t_end, model=None, rtol=1e-9, atol=1e-9, h_init=0.0, h_min=0.0,
+           h_max=0.0, max_steps=0):
+    """DOP853 (8th order) as rk45; returns (t, y, Rk45Stats)."""
+    return _adaptive('dop853', f, y0, t0, t_end, model, rtol, atol, h_init, h_min, h_max,
+                     max_steps)
+
+
+class Stepper(object):
+    """Stepping interface (method 'rk45' or 'dop853'): one accepted step at a
+    time, dense output inside the last step, event location."""
+
+    def __init__(self, f, y0, t0, t_end, model=None, method='rk45', rtol=1e-6, atol=1e-6,
+                 h_init=0.0, h_min=0.0, h_max=0.0, max_steps=0):
+        if method not in ('rk45', 'dop853'):
+            raise ValueError("method must be 'rk45' or 'dop853'")
+        self.method = method
+        y = _vec(y0)
+        self.n = len(y)
+        length = _fn(method + '_work_len')(self.n)
+        self.state = (ctypes.c_double * length)()
+        self.rhs = _Rhs(f, self.n, model)
+        opts = _opts(rtol, atol, h_init, h_min, h_max, max_steps)
+        self.rhs.check(_fn(method + '_init')(self.rhs.cfunc, self.rhs.user, self.n, t0, y,
+                                             t_end, ctypes.byref(opts), self.state, length),
+                       method + '_init')
+
+    def step(self):
+        """One accepted step; returns (t, y)."""
+        t = ctypes.c_double()
+        y = (ctypes.c_double * self.n)()
+        self.rhs.check(_fn(self.method + '_step')(self.rhs.cfunc, self.rhs.user, self.state,
+                                                  ctypes.byref(t), y), self.method + '_step')
+        return t.value, list(y)
+
+    def get(self):
+        """(t, y, Rk45Stats) of the current point."""
+        t = ctypes.c_double()
+        y = (ctypes.c_double * self.n)()
+        stats = Rk45Stats(size=ctypes.sizeof(Rk45Stats))
+        _call(self.method + '_get', self.state, ctypes.byref(t), y, ctypes.byref(stats))
+        return t.value, list(y), stats
+
+    def dense(self, t):
+        """y(t) for t inside the last accepted step."""
+        return list(_outn(self.method + '_dense', self.n, self.state, t))
+
+    def event(self, g, t_after, direction=0):
+        """First root of g(t, y) in (t_after, end of the last step]:
+        (t_root, y_root), or None."""
+        err = []
+
+        def trampoline(t, y, out, user):
+            try:
+                out[0] = float(g(t, y[:self.n]))
+                return 0
+            except BaseException as e:
+                err.append(e)
+                return -1
+        cg = _EVENT(trampoline)
+        found = ctypes.c_int()
+        t_root = ctypes.c_double()
+        y_root = (ctypes.c_double * self.n)()
+        rc = _fn(self.method + '_event')(self.state, cg, None, direction, t_after,
+                                         ctypes.byref(found), ctypes.byref(t_root), y_root)
+        if rc != OK:
+            if err:
+                raise err[0] from _ERRORS.get(rc, WheelsetError)(rc, 'wheelset_' + self.method
+                                                                 + '_event')
+            _raise(rc, 'wheelset_' + self.method + '_event')
+        return (t_root.value, list(y_root)) if found.value else None
+
+
+# nothing else leaks from the loop variables
+del _name, _res, _args, _f

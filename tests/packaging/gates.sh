@@ -1,0 +1,55 @@
+#!/bin/sh
+# gates.sh - the packaging gates fail when they should: each check is run on
+# a deliberately broken copy of its input and must reject it.
+#   check-symbols: a map without one function, a header with one more;
+#   check-man: a function without a page, a prototype that differs;
+#   check-changelog: a release section without an ABI: line;
+#   check-abi (when abidiff is installed): a frozen struct that grew.
+# Env: CC, BUILD, NM, READELF, ABIDIFF.
+set -e
+CC=${CC:-cc}
+BUILD=${BUILD:-build}
+ABIDIFF=${ABIDIFF:-abidiff}
+ver=$(sed -n 's/^#define WHEELSET_VERSION_\(MAJOR\|MINOR\|PATCH\)[[:space:]]*\([0-9]*\).*/\2/p' include/wheelset.h | paste -sd. -)
+so=$BUILD/libwheelset.so.$ver
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/wheelset-gates.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT INT TERM
+n=0
+must_fail() { # what command...
+    what=$1; shift
+    if "$@" > "$tmp/out" 2>&1; then
+        echo "check-gates: FAILED: $what was accepted" >&2; cat "$tmp/out" >&2; exit 1
+    fi
+    n=$((n + 1))
+}
+
+first=$(sh scripts/header-functions.sh include/wheelset.h | head -n 1)
+grep -v "^[[:space:]]*$first;" src/wheelset.map > "$tmp/map"
+must_fail "a map without $first" sh scripts/check-symbols.sh include/wheelset.h "$tmp/map" "$so" "$BUILD/libwheelset.a"
+sed 's/^WHEELSET_API int wheelset_version(void);/&\nWHEELSET_API int wheelset_phantom(void);/' include/wheelset.h > "$tmp/h.h"
+grep -q wheelset_phantom "$tmp/h.h"
+must_fail "a header function the library lacks" sh scripts/check-symbols.sh "$tmp/h.h" src/wheelset.map "$so" "$BUILD/libwheelset.a"
+
+pages=$(ls man/man3/*.3 | grep -v '/wheelset_saddles\.3$')
+must_fail "a function without a man page" sh scripts/check-man.sh include/wheelset.h $pages
+mkdir -p "$tmp/man"
+cp man/man3/*.3 "$tmp/man/"
+sed 's/^\.Fn wheelset_saddles "const wheelset_model \*m"/.Fn wheelset_saddles "wheelset_model *m"/' man/man3/wheelset_saddles.3 > "$tmp/man/wheelset_saddles.3"
+must_fail "a SYNOPSIS that differs from the header" sh scripts/check-man.sh include/wheelset.h "$tmp"/man/*.3
+
+printf '# Changelog\n\n## [1.1.0]\n\n### Added\n- something\n' > "$tmp/CHANGELOG.md"
+must_fail "a release without an ABI: line" sh scripts/check-changelog.sh "$tmp/CHANGELOG.md"
+
+abi="(abidiff not installed: the ABI gate's own test skipped)"
+if command -v "$ABIDIFF" >/dev/null 2>&1; then
+    mkdir -p "$tmp/include"
+    sed 's/^    double h, k, l, V;$/    double h, k, l, V, extra;/' include/wheelset.h > "$tmp/include/wheelset.h"
+    grep -q 'double h, k, l, V, extra;' "$tmp/include/wheelset.h"
+    cp src/*.h "$tmp/include/" 2>/dev/null || true
+    "$CC" -std=c99 -O2 -g -ffp-contract=off -fPIC -fvisibility=hidden -I"$tmp/include" -shared \
+        -Wl,-soname,libwheelset.so.1 -Wl,--version-script=src/wheelset.map src/*.c -lm -o "$tmp/libwheelset.so"
+    must_fail "a frozen struct (wheelset_model) that grew" "$ABIDIFF" --no-added-syms \
+        --suppressions abi/libwheelset.abignore abi/libwheelset.abi "$tmp/libwheelset.so"
+    abi="and check-abi rejects a grown wheelset_model"
+fi
+echo "check-gates: $n broken inputs rejected: check-symbols (map, header), check-man (page, prototype), check-changelog, $abi"
