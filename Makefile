@@ -61,6 +61,7 @@ PREFIX       ?= /usr/local
 LIBDIR       ?= $(PREFIX)/lib
 INCLUDEDIR   ?= $(PREFIX)/include
 MANDIR       ?= $(PREFIX)/share/man
+BINDIR ?= $(PREFIX)/bin
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 MAN_PAGES    := $(wildcard man/man3/*.3)
 
@@ -145,6 +146,9 @@ install: all
 	ln -sf libwheelset.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libwheelset.so
 	install -m 644 $(PCFILE) $(DESTDIR)$(PKGCONFIGDIR)/wheelset.pc
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1
+	install -m 755 $(WHEELSET_TOOL) $(DESTDIR)$(BINDIR)/wheelset
+	install -m 644 man/man1/wheelset.1 $(DESTDIR)$(MANDIR)/man1/wheelset.1
 	$(if $(MAN_PAGES),install -m 644 $(MAN_PAGES) $(DESTDIR)$(MANDIR)/man3/)
 	@sh scripts/man-links.sh $(MAN_PAGES) | while read name page; do \
 	    echo "ln -sf $$page $(DESTDIR)$(MANDIR)/man3/$$name"; \
@@ -155,6 +159,7 @@ uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libwheelset.a $(DESTDIR)$(LIBDIR)/libwheelset.so.$(VERSION) \
 	    $(DESTDIR)$(LIBDIR)/$(SONAME) $(DESTDIR)$(LIBDIR)/libwheelset.so
 	rm -f $(DESTDIR)$(PKGCONFIGDIR)/wheelset.pc
+	rm -f $(DESTDIR)$(BINDIR)/wheelset $(DESTDIR)$(MANDIR)/man1/wheelset.1
 	rm -f $(patsubst man/man3/%,$(DESTDIR)$(MANDIR)/man3/%,$(MAN_PAGES))
 	@sh scripts/man-links.sh $(MAN_PAGES) | while read name page; do \
 	    rm -f "$(DESTDIR)$(MANDIR)/man3/$$name"; done
