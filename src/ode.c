@@ -262,6 +262,11 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
                 return rc;
         }
         s[H_H] = h;
+    } else {
+        /* nothing to integrate: f is not called, but every field a later
+         * call may read is still defined (a state is never half-written) */
+        for (i = 0; i < n; i++)
+            f0[i] = 0.0;
     }
     s[H_MAGIC] = m->magic;
     return WHEELSET_OK;
