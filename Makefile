@@ -118,7 +118,7 @@ $(BUILD)/tests/oracle/%.o: tests/oracle/%.c tests/oracle/*.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(TEST_CFLAGS) -c $< -o $@
 
-$(BUILD)/tests/%: tests/%.c $(STATIC) $(ORACLE_OBJ) tests/assert_close.h include/wheelset.h
+$(BUILD)/tests/%: tests/%.c $(STATIC) $(ORACLE_OBJ) $(wildcard tests/*.h tests/oracle/*.h) include/wheelset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(TEST_CFLAGS) $< $(ORACLE_OBJ) $(STATIC) -lcmocka -lm $(TEST_LDLIBS) $(LDFLAGS_EXTRA) -o $@
 

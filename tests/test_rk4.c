@@ -11,50 +11,19 @@
 #include <math.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
-
 #include "assert_close.h"
 #include "wheelset.h"
 
-/* A counting RHS: y' = -y (n = 1) or the harmonic oscillator (n = 2:
- * y0' = y1, y1' = -y0), recording the range of times it was called at. */
-typedef struct counter {
-    int kind;           /* 0: y' = -y, 1: oscillator, 2: y' = 4 t^3 */
-    long calls;
-    double tmin, tmax;
-    double fail_after;  /* t > fail_after: misbehave */
-    int fail_mode;      /* 0 none, 1 return +1, 2 return -1, 3 NaN */
-} counter;
+#include "ode_fixtures.h"
 
-static void counter_init(counter *c, int kind)
-{
-    memset(c, 0, sizeof *c);
-    c->kind = kind;
-    c->tmin = HUGE_VAL;
-    c->tmax = -HUGE_VAL;
-    c->fail_after = HUGE_VAL;
-}
-
+/* A counting RHS (counter kinds 0: y' = -y, 1: oscillator y0' = y1,
+ * y1' = -y0, 2: y' = 4 t^3), recording the range of times it was called at. */
 static int rhs(double t, const double *y, double *d, void *user)
 {
     counter *c = (counter *)user;
-    c->calls++;
-    if (t < c->tmin)
-        c->tmin = t;
-    if (t > c->tmax)
-        c->tmax = t;
-    if (t > c->fail_after) {
-        if (c->fail_mode == 1)
-            return 1;
-        if (c->fail_mode == 2)
-            return -1;
-        if (c->fail_mode == 3) {
-            d[0] = NAN;
-            if (c->kind == 1)
-                d[1] = NAN;
-            return 0;
-        }
-    }
+    int rc;
+    if (counter_enter(c, t, d, &rc))
+        return rc;
     switch (c->kind) {
     case 0:
         d[0] = -y[0];

@@ -16,97 +16,8 @@
 #include "assert_close.h"
 #include "wheelset.h"
 
-#define PI 3.14159265358979323846
-
-/* Wheelset orbit through (0.2, 0), h = 0.5, k = 1.36, l = 0.1, V = 1: its
- * period by wheelset_period (quadrature on the exact first integral,
- * independent of the integrators), 1.9251198324964311 s. */
-static const wheelset_model WS = { 0.5, 1.36, 0.1, 1.0 };
-#define WS_A 0.2
-#define WS_T 1.9251198324964311
-
-typedef struct counter {
-    int kind;          /* 0: y' = -y; 1: oscillator y0' = y1, y1' = -y0; 2: y' = 1;
-                          3: Arenstorf; 4: wheelset X */
-    long calls;
-    double tmin, tmax;
-    double fail_after; /* t > fail_after: misbehave */
-    int fail_mode;     /* 1 return +1, 2 return -1, 3 NaN */
-} counter;
-
-static void counter_init(counter *c, int kind)
-{
-    memset(c, 0, sizeof *c);
-    c->kind = kind;
-    c->tmin = HUGE_VAL;
-    c->tmax = -HUGE_VAL;
-    c->fail_after = HUGE_VAL;
-}
-
-static int rhs(double t, const double *y, double *d, void *user)
-{
-    counter *c = (counter *)user;
-    c->calls++;
-    if (t < c->tmin)
-        c->tmin = t;
-    if (t > c->tmax)
-        c->tmax = t;
-    if (t > c->fail_after) {
-        if (c->fail_mode == 1)
-            return 1;
-        if (c->fail_mode == 2)
-            return -1;
-        if (c->fail_mode == 3) {
-            d[0] = NAN;
-            if (c->kind == 1)
-                d[1] = NAN;
-            return 0;
-        }
-    }
-    switch (c->kind) {
-    case 0:
-        d[0] = -y[0];
-        return 0;
-    case 1:
-        d[0] = y[1];
-        d[1] = -y[0];
-        return 0;
-    case 2:
-        d[0] = 1.0;
-        return 0;
-    case 3: {
-        const double mu = 0.012277471, mup = 1.0 - mu;
-        double r1 = (y[0] + mu) * (y[0] + mu) + y[1] * y[1];
-        double r2 = (y[0] - mup) * (y[0] - mup) + y[1] * y[1];
-        double d1 = r1 * sqrt(r1), d2 = r2 * sqrt(r2);
-        d[0] = y[2];
-        d[1] = y[3];
-        d[2] = y[0] + 2.0 * y[3] - mup * (y[0] + mu) / d1 - mu * (y[0] - mup) / d2;
-        d[3] = y[1] - 2.0 * y[2] - mup * y[1] / d1 - mu * y[1] / d2;
-        return 0;
-    }
-    default:
-        return wheelset_rhs_X(t, y, d, (void *)&WS);
-    }
-}
-
-static wheelset_rk45_opts opts_tol(double tol)
-{
-    wheelset_rk45_opts o;
-    memset(&o, 0, sizeof o);
-    o.size = sizeof o;
-    o.rtol = tol;
-    o.atol = tol;
-    return o;
-}
-
-static wheelset_rk45_stats stats_new(void)
-{
-    wheelset_rk45_stats s;
-    memset(&s, 0, sizeof s);
-    s.size = sizeof s;
-    return s;
-}
+#define ODE_FIXTURES_ADAPTIVE
+#include "ode_fixtures.h"
 
 #define WORK 256 /* >= wheelset_rk45_work_len(4) */
 
@@ -306,15 +217,6 @@ static int g_y0(double t, const double *y, double *g, void *user)
     return 0;
 }
 
-/* g = (t - a)(t - b), roots given in user[0], user[1] */
-static int g_quad(double t, const double *y, double *g, void *user)
-{
-    const double *r = (const double *)user;
-    (void)y;
-    *g = (t - r[0]) * (t - r[1]);
-    return 0;
-}
-
 static int g_t3(double t, const double *y, double *g, void *user)
 {
     (void)y;
@@ -449,14 +351,6 @@ static void test_events_errors(void **state)
 }
 
 /* ---------------------------------------------------------------- wheelset */
-
-static int g_theta(double t, const double *y, double *g, void *user)
-{
-    (void)t;
-    (void)user;
-    *g = y[1];
-    return 0;
-}
 
 /* The hunting period measured with events (theta rising through 0, i.e.
  * back at psi = A) at tol 1e-12 agrees with wheelset_period's T to 1e-11
