@@ -19,6 +19,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "bench_common.h"
 #include "timing.h"
 #include "wheelset.h"
 
@@ -27,24 +28,6 @@ static volatile double sink;
 
 /* ---------------------------------------------------------------- RK4 */
 
-static void rk4_inlined(double t0, double t1, size_t nsteps, double y[2])
-{
-    double dt = (t1 - t0) / (double)nsteps;
-    size_t i;
-    for (i = 0; i < nsteps; i++) {
-        double k1[2], k2[2], k3[2], k4[2], u[2];
-        wheelset_field_X(&model, y[0], y[1], k1);
-        u[0] = y[0] + 0.5 * dt * k1[0]; u[1] = y[1] + 0.5 * dt * k1[1];
-        wheelset_field_X(&model, u[0], u[1], k2);
-        u[0] = y[0] + 0.5 * dt * k2[0]; u[1] = y[1] + 0.5 * dt * k2[1];
-        wheelset_field_X(&model, u[0], u[1], k3);
-        u[0] = y[0] + dt * k3[0]; u[1] = y[1] + dt * k3[1];
-        wheelset_field_X(&model, u[0], u[1], k4);
-        y[0] += dt / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]);
-        y[1] += dt / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]);
-    }
-}
-
 static void table_rk4(double T)
 {
     enum { REPS = 21, NSTEPS = 20000 };
@@ -52,7 +35,7 @@ static void table_rk4(double T)
     int r;
     for (r = 0; r < REPS; r++) {
         double y[2] = { 0.2, 0.0 }, t0 = bench_now();
-        rk4_inlined(0.0, 10.0 * T, NSTEPS, y);
+        rk4_inlined(&model, 10.0 * T / NSTEPS, NSTEPS, y);
         a[r] = (bench_now() - t0) / NSTEPS * 1e9;
         sink = y[0];
         y[0] = 0.2; y[1] = 0.0;
@@ -101,18 +84,6 @@ static run_result run_orbit(driver drv, double tol, double t_end, int reps)
     }
     res.us = bench_median(samples, (size_t)reps);
     return res;
-}
-
-/* RHS calls at which the error reaches target, log-log between tolerances. */
-static double calls_at(const double *err, const double *calls, int n, double target)
-{
-    int i;
-    for (i = 0; i + 1 < n; i++)
-        if (err[i] >= target && err[i + 1] <= target) {
-            double f = (log(target) - log(err[i])) / (log(err[i + 1]) - log(err[i]));
-            return exp(log(calls[i]) + f * (log(calls[i + 1]) - log(calls[i])));
-        }
-    return NAN;
 }
 
 static double rhs_ns(void)

@@ -12,11 +12,11 @@ endif
 .PHONY: bench bench-run
 bench: $(BENCH_BIN)
 
-$(BUILD)/bench/%: bench/%.c bench/timing.h $(STATIC) include/wheelset.h
+$(BUILD)/bench/%: bench/%.c bench/timing.h bench/bench_common.h $(STATIC) include/wheelset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Ibench $(TEST_CFLAGS) $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
 
-$(BUILD)/bench/bench_gsl: bench/gsl/bench_gsl.c bench/timing.h $(STATIC) include/wheelset.h
+$(BUILD)/bench/bench_gsl: bench/gsl/bench_gsl.c bench/timing.h bench/bench_common.h $(STATIC) include/wheelset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Ibench $(shell pkg-config --cflags gsl) $(TEST_CFLAGS) $< $(STATIC) $(GSL_LIBS) -lm $(LDFLAGS_EXTRA) -o $@
 

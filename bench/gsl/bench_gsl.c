@@ -12,6 +12,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "bench_common.h"
 #include "timing.h"
 #include "wheelset.h"
 
@@ -27,23 +28,6 @@ static int gsl_rhs(double t, const double y[], double f[], void *params)
     return wheelset_field_X(&model, y[0], y[1], f) == WHEELSET_OK ? GSL_SUCCESS : GSL_EBADFUNC;
 }
 
-static void rk4_inlined(double dt, size_t nsteps, double y[2])
-{
-    size_t i;
-    for (i = 0; i < nsteps; i++) {
-        double k1[2], k2[2], k3[2], k4[2], u[2];
-        wheelset_field_X(&model, y[0], y[1], k1);
-        u[0] = y[0] + 0.5 * dt * k1[0]; u[1] = y[1] + 0.5 * dt * k1[1];
-        wheelset_field_X(&model, u[0], u[1], k2);
-        u[0] = y[0] + 0.5 * dt * k2[0]; u[1] = y[1] + 0.5 * dt * k2[1];
-        wheelset_field_X(&model, u[0], u[1], k3);
-        u[0] = y[0] + dt * k3[0]; u[1] = y[1] + dt * k3[1];
-        wheelset_field_X(&model, u[0], u[1], k4);
-        y[0] += dt / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]);
-        y[1] += dt / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]);
-    }
-}
-
 static void table_rk4(double T)
 {
     enum { REPS = 15, NSTEPS = 20000 };
@@ -55,7 +39,7 @@ static void table_rk4(double T)
     size_t i;
     for (r = 0; r < REPS; r++) {
         double y[2] = { 0.2, 0.0 }, yerr[2], t = 0.0, t0 = bench_now();
-        rk4_inlined(dt, NSTEPS, y);
+        rk4_inlined(&model, dt, NSTEPS, y);
         a[r] = (bench_now() - t0) / NSTEPS * 1e9;
         y[0] = 0.2; y[1] = 0.0;
         ncalls = 0;
@@ -74,17 +58,6 @@ static void table_rk4(double T)
         printf("| GSL gsl_odeiv2_step_apply(rk4) | %.1f | %.1f | %.2f |\n\n", mb,
                (double)calls / NSTEPS, mb / ma);
     }
-}
-
-static double calls_at(const double *err, const double *calls, int n, double target)
-{
-    int i;
-    for (i = 0; i + 1 < n; i++)
-        if (err[i] >= target && err[i + 1] <= target) {
-            double f = (log(target) - log(err[i])) / (log(err[i + 1]) - log(err[i]));
-            return exp(log(calls[i]) + f * (log(calls[i + 1]) - log(calls[i])));
-        }
-    return NAN;
 }
 
 static void table_work_precision(double T)
