@@ -213,6 +213,9 @@ usage_err "wheelset analyze: invalid value '0.4x' for --R: expected a finite num
 usage_err "wheelset analyze: invalid value 'nan' for --v: expected a finite number" analyze --v=nan
 usage_err "wheelset analyze: invalid value 'inf' for --d: expected a finite number" analyze --d=inf
 usage_err "wheelset analyze: invalid value '1e999' for --r: expected a finite number" analyze --r=1e999
+usage_err "wheelset analyze: invalid value '-1e999' for --R: expected a finite number" analyze --R=-1e999
+usage_err "wheelset analyze: invalid value ' 0.46' for --R: expected a finite number" analyze "--R= 0.46"
+usage_err "wheelset analyze: invalid value '1e-400' for --R: underflows to 0 (the smallest non-zero magnitude is 4.9e-324)" analyze --R=1e-400
 usage_err "wheelset analyze: invalid value '0' for --taper: must be > 0" analyze --taper=0
 usage_err "wheelset analyze: --alpha and --taper are mutually exclusive" analyze --alpha=0.05 --taper=20
 usage_err "wheelset orbit: invalid value '0' for --dt: must be > 0" orbit --dt=0
@@ -220,11 +223,88 @@ usage_err "wheelset orbit: invalid value '-1' for --t-end: must be > 0" orbit --
 usage_err "wheelset orbit: --periods and --t-end are mutually exclusive" orbit --periods=1 --t-end=1
 usage_err "wheelset orbit: with --v=0 the wheelset does not move: give --t-end" orbit --v=0
 usage_err "wheelset orbit: --dt is too small for the duration (more than 10000000 rows)" orbit --t-end=1 --dt=1e-9
-usage_err "wheelset sweep: invalid value '1' for --points: expected a whole number from 2 to 10000000" sweep --points=1
-usage_err "wheelset sweep: invalid value '2.5' for --points: expected a whole number from 2 to 10000000" sweep --points=2.5
+usage_err "wheelset sweep: invalid value '1' for --points: expected a decimal whole number from 2 to 10000000" sweep --points=1
+usage_err "wheelset sweep: invalid value '2.5' for --points: expected a decimal whole number from 2 to 10000000" sweep --points=2.5
+# issue 11 item 11: --points was read with strtod, so 0x10 was 16 (also 1e1,
+# 16.0, leading blanks); only plain decimal digits, no sign, no leading zero
+for p in 0x10 0X10 010 00 1e1 16.0 +16 -3 -0 ' 16' '16 ' 16x 10000001 99999999999999999999999 18446744073709551632; do
+    usage_err "wheelset sweep: invalid value '$p' for --points: expected a decimal whole number from 2 to 10000000" sweep --points="$p"
+done
+run sweep --points=2 --to=0.01
+expect_rc 0 "wheelset sweep --points=2"
+if [ "$(wc -l <"$tmp/out" | tr -d ' ')" -eq 3 ]; then ok; else bad "sweep --points=2: $(wc -l <"$tmp/out") lines, expected 3"; fi
+run sweep --points 10000000 --help
+expect_rc 0 "wheelset sweep --points 10000000 --help (the largest count parses)"
 usage_err "wheelset sweep: invalid value '-0.1' for --from: must be >= 0" sweep --from=-0.1
 usage_err "wheelset sweep: --to=0.3 rad exceeds the largest closed amplitude A_max = 0.202283 rad of this geometry" sweep --to=0.3
 usage_err "wheelset sweep: --to must not be smaller than --from" sweep --from=0.1 --to=0.05
+
+# ------------------------------------------------------------ subnormal and huge finite values
+# issue 11 item 11: a subnormal value (strtod sets ERANGE) was rejected as
+# "not finite", and so was any finite value above 1e308.  They are numbers:
+# the tool accepts them and the library judges the model.
+run analyze --r=1e-310
+expect_rc 0 "wheelset analyze --r=1e-310 (subnormal, physical model)"
+has "$tmp/out" "  rail-head radius       r     = 0.0000 m" "analyze --r=1e-310"
+run sweep --from=4.9e-324 --to=1e-3 --points=2
+expect_rc 0 "wheelset sweep --from=4.9e-324 (the smallest subnormal)"
+if sed -n 2p "$tmp/out" | grep -q '^4.940656458e-324,22.63662329,'; then ok; else bad "sweep --from=4.9e-324: row $(sed -n 2p "$tmp/out")"; fi
+run orbit --psi0=1e-310 --t-end=0.1 --dt=0.05
+expect_rc 0 "wheelset orbit --psi0=1e-310"
+if sed -n 2p "$tmp/out" | grep -q '^0,0,0,1e-310,0,'; then ok; else bad "orbit --psi0=1e-310: first row $(sed -n 2p "$tmp/out")"; fi
+lib_err "wheelset analyze: geometry (R, alpha, r, d, v): invalid argument (NULL pointer, NaN/Inf or non-physical parameter)" analyze --R=1e-308
+lib_err "wheelset analyze: geometry (R, alpha, r, d, v): invalid argument (NULL pointer, NaN/Inf or non-physical parameter)" analyze --R=1.7976931348623157e308
+run analyze --R=0x1.d70a3d70a3d71p-2
+expect_rc 0 "wheelset analyze --R=0x1.d70a3d70a3d71p-2 (strtod's hexadecimal floating point)"
+has "$tmp/out" "  wheel base radius      R     = 0.4600 m" "analyze --R in hexadecimal"
+
+# ------------------------------------------------------------ output errors (exit 1)
+# issue 11 item 11: help and --version exited 0 when standard output could not
+# be written; every command must exit 1 with a message on stderr.
+# out_err DESCRIPTION: $tmp/err is one line "wheelset[ CMD]: error writing standard output: ..."
+out_err() {
+    what=$1
+    shift
+    expect_rc 1 "$what"
+    if [ "$(wc -l <"$tmp/err" | tr -d ' ')" -eq 1 ] && grep -Eq '^wheelset( [a-z]+)?: error writing standard output: ' "$tmp/err"; then ok; else
+        bad "$what: stderr '$(head -n 2 "$tmp/err")'"; fi
+}
+if [ -w /dev/full ]; then
+    for args in "help" "--help" "-h" "--version" "help orbit" "analyze --help" "orbit -h" "sweep --help" \
+                "analyze" "orbit" "sweep" "orbit --psi0=0.3 --t-end=0.5 --dt=0.25"; do
+        # shellcheck disable=SC2086
+        "$tool" $args >/dev/full 2>"$tmp/err"
+        rc=$?
+        out_err "wheelset $args >/dev/full"
+        if grep -q 'No space left on device' "$tmp/err"; then ok; else bad "wheelset $args >/dev/full: no ENOSPC in '$(cat "$tmp/err")'"; fi
+    done
+else
+    echo "check-cli: SKIPPED: /dev/full is not writable: ENOSPC not tested"
+fi
+for args in "help" "--version" "sweep --points=2 --to=0.01"; do
+    # shellcheck disable=SC2086
+    "$tool" $args >&- 2>"$tmp/err"
+    rc=$?
+    out_err "wheelset $args with stdout closed"
+done
+# with SIGPIPE ignored a closed pipe is EPIPE on write: the tool must stop at
+# the first failed write, not compute every row (stderr says where it
+# stopped; the pipe (64 KiB) and head's buffer hold far less than 10% of
+# the rows, so a tool that ran on would report its last row or none).
+# pipe_err TOTAL-ROWS ARGS...
+pipe_err() {
+    total=$1
+    shift
+    (trap '' PIPE; "$tool" "$@" 2>"$tmp/err"; echo $? >"$tmp/prc") | head -n 1 >"$tmp/out"
+    rc=$(cat "$tmp/prc")
+    out_err "trap '' PIPE; wheelset $* | head -n 1"
+    row=$(sed -n 's/.*(stopped at row \([0-9]*\) of \([0-9]*\))$/\1 \2/p' "$tmp/err")
+    if [ -n "$row" ] && [ "${row#* }" -eq "$total" ] && [ "${row% *}" -lt $((total / 10)) ]; then ok; else
+        bad "wheelset $* | head -n 1: did not stop at the first failed write (expected 'stopped at row N of $total', N < $((total / 10))): '$(cat "$tmp/err")'"; fi
+    if [ "$(wc -l <"$tmp/out" | tr -d ' ')" -eq 1 ]; then ok; else bad "wheelset $* | head -n 1: $(wc -l <"$tmp/out") lines"; fi
+}
+pipe_err 1000001 orbit --t-end=10 --dt=1e-5
+pipe_err 100000 sweep --points=100000
 
 # ------------------------------------------------------------ library errors (exit 1)
 lib_err "wheelset analyze: geometry (R, alpha, r, d, v): invalid argument (NULL pointer, NaN/Inf or non-physical parameter)" analyze --R=-1

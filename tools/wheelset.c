@@ -6,11 +6,13 @@
  *   wheelset help [COMMAND], wheelset COMMAND --help, wheelset --version
  *
  * Options are --name=value or --name value.  Exit status: 0 success, 1 a
- * library or I/O error (message with wheelset_strerror), 2 a usage error
- * (message on stderr).  Output uses fixed number formats only.  See
- * wheelset(1).
+ * library error (message with wheelset_strerror) or an error writing
+ * standard output (message with strerror; the output stops at the first
+ * failed write, also with SIGPIPE ignored), 2 a usage error (message on
+ * stderr).  Output uses fixed number formats only.  See wheelset(1).
  */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,35 +47,79 @@ static void usage_error(const char *fmt, const char *a, const char *b)
     exit(2);
 }
 
+/* Standard output could not be written (ferror set, or fflush failed with
+ * errno err): a message on stderr and exit status 1.  detail, if not NULL,
+ * says how far the output got. */
+static void write_error(int err, const char *detail)
+{
+    fprintf(stderr, "wheelset%s%s: error writing standard output: %s%s%s%s\n", g_cmd != NULL ? " " : "",
+            g_cmd != NULL ? g_cmd : "", err != 0 ? strerror(err) : "write failed", detail != NULL ? " (" : "",
+            detail != NULL ? detail : "", detail != NULL ? ")" : "");
+    exit(1);
+}
+
+/* Call right after a write to stdout: stops at the first failed write
+ * (EPIPE with SIGPIPE ignored, ENOSPC, EBADF, ...), while errno is still
+ * the write's. */
+static void check_output(const char *detail)
+{
+    if (ferror(stdout)) write_error(errno, detail);
+}
+
+/* The end of every successful run: flush stdout and report a failed write;
+ * returns rc when everything was written. */
+static int finish_output(int rc)
+{
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) write_error(errno, NULL);
+    return rc;
+}
+
 static void lib_error(const char *what, int rc)
 {
     fprintf(stderr, "wheelset %s: %s: %s\n", g_cmd != NULL ? g_cmd : "", what, wheelset_strerror(rc));
     exit(1);
 }
 
+/* A count: decimal digits only, no sign, no leading zero (so no octal or
+ * hex reading), from 2 to 10^7; anything else is a usage error. */
+static double parse_count(const opt *o, const char *s)
+{
+    const char *p;
+    unsigned long v = 0;
+    char name[64];
+    for (p = s; *p >= '0' && *p <= '9'; p++)
+        if (v <= 10000000UL) v = v * 10UL + (unsigned long)(*p - '0');
+    if (p == s || *p != '\0' || s[0] == '0' || v < 2UL || v > 10000000UL) {
+        snprintf(name, sizeof name, "--%s", o->name);
+        usage_error("invalid value '%s' for %s: expected a decimal whole number from 2 to 10000000", s, name);
+    }
+    return (double)v;
+}
+
+/* A real number as strtod(3) reads it (C locale: decimal or hexadecimal
+ * floating point), no leading white space, no trailing characters, finite.
+ * Subnormal values are finite and accepted; a non-zero number whose
+ * magnitude is below the smallest subnormal (it would read as 0) is not. */
 static double parse_value(const opt *o, const char *s)
 {
     char *end;
     double v;
+    char name[64];
+    if (o->kind == OPT_COUNT) return parse_count(o, s);
+    snprintf(name, sizeof name, "--%s", o->name);
     errno = 0;
     v = strtod(s, &end);
-    if (*s == '\0' || *end != '\0' || errno == ERANGE || !(v == v) || v > 1e308 || v < -1e308) {
-        char name[64];
-        snprintf(name, sizeof name, "--%s", o->name);
+    if (*s == '\0' || *s == ' ' || (*s >= '\t' && *s <= '\r') || *end != '\0' || !(v == v)
+        || !(fabs(v) <= DBL_MAX))
         usage_error("invalid value '%s' for %s: expected a finite number", s, name);
-    }
-    if ((o->kind == OPT_POS && !(v > 0.0)) || (o->kind == OPT_NONNEG && !(v >= 0.0))) {
-        char name[64];
-        snprintf(name, sizeof name, "--%s", o->name);
+    if (errno == ERANGE && v == 0.0)
+        usage_error("invalid value '%s' for %s: underflows to 0 (the smallest non-zero magnitude is 4.9e-324)", s,
+                    name);
+    if ((o->kind == OPT_POS && !(v > 0.0)) || (o->kind == OPT_NONNEG && !(v >= 0.0)))
         usage_error(o->kind == OPT_POS ? "invalid value '%s' for %s: must be > 0"
                                        : "invalid value '%s' for %s: must be >= 0",
                     s, name);
-    }
-    if (o->kind == OPT_COUNT && (v != floor(v) || v < 2.0 || v > 1e7)) {
-        char name[64];
-        snprintf(name, sizeof name, "--%s", o->name);
-        usage_error("invalid value '%s' for %s: expected a whole number from 2 to 10000000", s, name);
-    }
     return v;
 }
 
@@ -87,7 +133,7 @@ static void parse_options(int argc, char **argv, opt *opts, size_t nopts, void (
         opt *o = NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             help(stdout);
-            exit(0);
+            exit(finish_output(0));
         }
         if (strncmp(a, "--", 2) != 0 || a[2] == '\0') usage_error("unexpected argument '%s'%s", a, "");
         eq = strchr(a, '=');
@@ -319,7 +365,7 @@ static int cmd_orbit(int argc, char **argv)
     wheelset_model m;
     double psi0 = 0.01, theta0 = 0.0, periods = 2.0, t_end = 0.0, dt = 0.0, rtol = 1e-10, atol = 1e-12;
     double y[4], t = 0.0, *state, omega, T;
-    wheelset_rk45_opts ro;
+    wheelset_rk45_opts ro = WHEELSET_RK45_OPTS_INIT;
     size_t len, i, n, outside = 0;
     int rc;
 
@@ -345,8 +391,6 @@ static int cmd_orbit(int argc, char **argv)
     if (t_end / dt > 1e7) usage_error("--dt is too small for the duration (more than 10000000 rows)%s%s", "", "");
     n = (size_t)floor(t_end / dt * (1.0 + 1e-12));
 
-    memset(&ro, 0, sizeof ro);
-    ro.size = sizeof ro;
     ro.rtol = rtol;
     ro.atol = atol;
     len = wheelset_rk45_work_len(4);
@@ -368,6 +412,7 @@ static int cmd_orbit(int argc, char **argv)
     if (rc != WHEELSET_OK) lib_error("integrator", rc);
     printf("t_s,x_m,phi_rad,psi_rad,theta_rad,y_m,z_m,chi_l_m,chi_r_m,xi_l_m,xi_r_m,"
            "gamma_l_rad,gamma_r_rad,phidelta_l_rad,phidelta_r_rad,flags,invariant\n");
+    check_output("stopped at the header line");
     for (i = 0; i <= n; i++) {
         double ti = (double)i * dt, q[4], I;
         wheelset_contact c;
@@ -393,10 +438,17 @@ static int cmd_orbit(int argc, char **argv)
         printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%u,%.15g\n", ti,
                q[0] * g.d, q[1], q[2], q[3], c.y * g.d, c.z * g.d, c.chi_l * g.d, c.chi_r * g.d, c.xi_l * g.d,
                c.xi_r * g.d, c.gamma_l, c.gamma_r, c.phidelta_l, c.phidelta_r, c.flags, I);
+        if (ferror(stdout)) {
+            char where[96];
+            int err = errno;
+            snprintf(where, sizeof where, "stopped at row %lu of %lu", (unsigned long)(i + 1),
+                     (unsigned long)(n + 1));
+            write_error(err, where);
+        }
     }
     free(state);
     if (outside > 0) {
-        fflush(stdout);
+        finish_output(0);
         fprintf(stderr,
                 "wheelset orbit: warning: %lu of %lu rows lie outside the physical region (flags < 3);"
                 " there the closed forms are only an analytic continuation\n",
@@ -464,6 +516,7 @@ static int cmd_sweep(int argc, char **argv)
     lam0 = TWO_PI / omega1;
     n = (size_t)points;
     printf("amplitude_rad,wavelength_m,wavelength_beta_m,wavelength_linear_m,period_s,kinematic_conicity\n");
+    check_output("stopped at the header line");
     for (i = 0; i < n; i++) {
         double A = from + (to - from) * (double)i / (double)(n - 1), lam, beta, T, gk;
         char what[96];
@@ -487,6 +540,12 @@ static int cmd_sweep(int argc, char **argv)
         if (wheelset_beta(&c1, A, &beta) == WHEELSET_OK) printf("%.10g,", TWO_PI / beta);
         else printf("nan,");
         printf("%.10g,%.10g,%.10g\n", lam0, T, gk);
+        if (ferror(stdout)) {
+            char where[96];
+            int err = errno;
+            snprintf(where, sizeof where, "stopped at row %lu of %lu", (unsigned long)(i + 1), (unsigned long)n);
+            write_error(err, where);
+        }
     }
     return 0;
 }
@@ -506,7 +565,8 @@ static void help_main(FILE *f)
           "--v; the default is the standard wheelset R = 0.46 m, 1:40, r = 0.3 m,\n"
           "d = 0.75 m, v = 30 m/s) and --help.  Options: --name=value or --name value.\n"
           "  --version   print the version\n"
-          "Exit status: 0 success, 1 library error, 2 usage error.  See wheelset(1).\n",
+          "Exit status: 0 success, 1 library error or error writing the output,\n"
+          "2 usage error.  See wheelset(1).\n",
           f);
 }
 
@@ -540,23 +600,23 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
         help_main(stdout);
-        return 0;
+        return finish_output(0);
     }
     if (strcmp(argv[1], "--version") == 0) {
         int v = wheelset_version();
         printf("wheelset (libwheelset) %d.%d.%d\n", v / 10000, v / 100 % 100, v % 100);
-        return 0;
+        return finish_output(0);
     }
     if (strcmp(argv[1], "help") == 0) {
         if (argc == 2) {
             help_main(stdout);
-            return 0;
+            return finish_output(0);
         }
         c = find_command(argv[2]);
         if (c == NULL) usage_error("unknown command '%s'%s", argv[2], "");
         if (argc > 3) usage_error("help: unexpected argument '%s'%s", argv[3], "");
         c->help(stdout);
-        return 0;
+        return finish_output(0);
     }
     c = find_command(argv[1]);
     if (c == NULL) {
@@ -565,9 +625,5 @@ int main(int argc, char **argv)
     }
     g_cmd = c->name;
     rc = c->run(argc - 2, argv + 2);
-    if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "wheelset %s: error writing the output\n", c->name);
-        return 1;
-    }
-    return rc;
+    return finish_output(rc);
 }

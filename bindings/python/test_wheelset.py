@@ -4,6 +4,7 @@ Run with the library's directory in WHEELSET_LIBRARY_PATH (make check-python
 does), or with libwheelset.so.1 installed.  The expected values are computed
 here from the header's formulas, independently of the C code."""
 
+import ctypes
 import math
 import os
 import sys
@@ -148,7 +149,7 @@ class TestModel(unittest.TestCase):
         self.assertTrue(close(ws.beta(c, 0.0), math.sqrt(c.omega2), 1e-14))
         self.assertTrue(close(ws.approx_psi(c, 0.001, 0.0), 0.001, 1e-14))
         with self.assertRaises(ws.DomainError):
-            ws.beta(ws.Cubic(omega2=-1.0), 0.0)
+            ws.beta(ws.Cubic(*([0.0] * 6 + [-1.0, 0.0, 0.0])), 0.0)
 
     def test_beyond_the_thesis(self):
         self.assertEqual(ws.invariant(self.m, 0.0, 0.0), 1.0)
@@ -235,6 +236,268 @@ class TestIntegrators(unittest.TestCase):
         self.assertTrue(close(crossings[0], T / 4, 1e-7), (crossings, T))
         self.assertGreater(s.get()[2].naccept, 0)
 
+
+
+class _Index(object):
+    """An integer that is not an int (as numpy.int64 is): only __index__."""
+
+    def __init__(self, v):
+        self.v = v
+
+    def __index__(self):
+        return self.v
+
+
+def _bomb(limit=50):
+    """A right-hand side y' = 1 that fails the test, instead of hanging,
+    when the integrator calls it more than limit times."""
+    calls = [0]
+
+    def f(t, y):
+        calls[0] += 1
+        if calls[0] > limit:
+            raise AssertionError('the integrator ran (%d calls): the argument was not '
+                                 'rejected before it reached C' % calls[0])
+        return [1.0] * len(y)
+    return f, calls
+
+
+class TestArgumentChecks(unittest.TestCase):
+    """Issue 11 item 10: every argument is checked before ctypes sees it
+    (ctypes wraps integers and turns None into ctypes.ArgumentError).  The
+    checks are the binding's own: the exceptions must not be the C library's
+    InvalidArgument."""
+
+    def setUp(self):
+        self.m = ws.model_from_geometry(**STD)
+        self.SIZE_MAX = 2 ** (8 * ctypes.sizeof(ctypes.c_size_t)) - 1
+
+    def assertOwn(self, exc, fn, *args, **kw):
+        """fn(*args, **kw) raises exc from the binding (not WheelsetError)."""
+        with self.assertRaises(exc) as cm:
+            fn(*args, **kw)
+        self.assertNotIsInstance(cm.exception, ws.WheelsetError, repr(cm.exception))
+        return cm.exception
+
+    # --- integers that ctypes would wrap
+    def test_rk4_negative_nsteps(self):
+        # was: -1 wraps to 2**64 - 1 steps (an uninterruptible hang)
+        f, calls = _bomb()
+        e = self.assertOwn(ValueError, ws.rk4, f, [0.0], 0.0, 1.0, -1)
+        self.assertIn('nsteps', str(e))
+        self.assertEqual(calls[0], 0)
+
+    def test_rk4_nsteps_above_size_max(self):
+        # was: 2**64 + 1 wraps to 1 and runs one step
+        f, calls = _bomb()
+        self.assertOwn(ValueError, ws.rk4, f, [0.0], 0.0, 1.0, self.SIZE_MAX + 2)
+        self.assertOwn(ValueError, ws.rk4, f, [0.0], 0.0, 1.0, 2 ** 64 + 1)
+        self.assertOwn(ValueError, ws.rk4, f, [0.0], 0.0, 1.0, 0)
+        self.assertEqual(calls[0], 0)
+
+    def test_rk4_nsteps_types(self):
+        f, _ = _bomb()
+        for bad in (2.0, None, True, '3'):
+            self.assertOwn(TypeError, ws.rk4, f, [0.0], 0.0, 1.0, bad)
+        # an __index__ integer (numpy.int64) is accepted: y' = 1 gives y(1) = 1
+        self.assertEqual(ws.rk4(lambda t, y: [1.0], [0.0], 0.0, 1.0, _Index(4)), [1.0])
+
+    def test_max_steps_negative(self):
+        # was: max_steps=-1 wraps to SIZE_MAX, i.e. no limit
+        for fn in (ws.rk45, ws.dop853):
+            f, calls = _bomb()
+            e = self.assertOwn(ValueError, fn, f, [0.0], 0.0, 1.0, max_steps=-1)
+            self.assertIn('max_steps', str(e))
+            self.assertOwn(ValueError, fn, f, [0.0], 0.0, 1.0, max_steps=self.SIZE_MAX + 1)
+            self.assertOwn(TypeError, fn, f, [0.0], 0.0, 1.0, max_steps=None)
+            self.assertOwn(TypeError, fn, f, [0.0], 0.0, 1.0, max_steps=1e3)
+            self.assertEqual(calls[0], 0)
+        f, calls = _bomb()
+        self.assertOwn(ValueError, ws.Stepper, f, [0.0], 0.0, 1.0, max_steps=-1)
+        self.assertEqual(calls[0], 0)
+        # max_steps is honoured: 3 attempts are not enough for 1e-12 over [0, 10]
+        with self.assertRaises(ws.MaxStepsError):
+            ws.rk45(lambda t, y: [y[1], -y[0]], [1.0, 0.0], 0.0, 10.0, rtol=1e-12,
+                    atol=1e-12, max_steps=3)
+
+    def test_event_direction_out_of_int_range(self):
+        # was: direction=2**31 wraps to -2**31 (rising became falling)
+        s = ws.Stepper(lambda t, y: [1.0], [-0.5], 0.0, 1.0, h_init=1.0)
+        s.step()
+        for d in (2 ** 31, -2 ** 31 - 1, 2 ** 64):
+            e = self.assertOwn(ValueError, s.event, lambda t, y: y[0], 0.0, direction=d)
+            self.assertIn('direction', str(e))
+        self.assertOwn(TypeError, s.event, lambda t, y: y[0], 0.0, direction=1.0)
+        self.assertOwn(TypeError, s.event, lambda t, y: y[0], 0.0, direction=None)
+        self.assertOwn(TypeError, s.event, lambda t, y: y[0], None)
+        self.assertOwn(TypeError, s.event, None, 0.0)
+        # in range the sign is the C function's: y = t - 0.5 rises through 0 at 0.5
+        t_end = s.get()[0]
+        self.assertGreater(t_end, 0.5)
+        ev = s.event(lambda t, y: y[0], 0.0, direction=2 ** 31 - 1)
+        self.assertTrue(close(ev[0], 0.5, 1e-12), ev)
+        self.assertIsNone(s.event(lambda t, y: y[0], 0.0, direction=-2 ** 31))
+
+    def test_branch_and_code(self):
+        # was: branch 2**32 + 1 wraps to 1 (a valid branch), True is 1
+        self.assertOwn(ValueError, ws.apex_curve, self.m, 0.0, 2 ** 32 + 1)
+        self.assertOwn(ValueError, ws.base_curve, self.m, 0.0, -2 ** 32 - 1)
+        self.assertOwn(TypeError, ws.apex_curve, self.m, 0.0, True)
+        self.assertOwn(TypeError, ws.base_curve, self.m, 0.0, 1.0)
+        self.assertEqual(ws.apex_curve(self.m, 0.0, _Index(1)), ws.apex_curve(self.m, 0.0, 1))
+        with self.assertRaises(ws.InvalidArgument):   # in range, but not a branch: C says so
+            ws.apex_curve(self.m, 0.0, 3)
+        self.assertOwn(ValueError, ws.strerror, 2 ** 32)   # was: 'success' (wrapped to 0)
+        self.assertOwn(TypeError, ws.strerror, None)
+        self.assertOwn(TypeError, ws.strerror, -1.0)
+        self.assertEqual(ws.strerror(-2 ** 31), 'unknown error code')
+
+    # --- built-in right-hand sides with the wrong state length
+    def test_builtin_rhs_wrong_length(self):
+        # was: rk45('Y', [0.1, 0], 0, 1, model=m) returned [-0.0, 0.0]
+        e = self.assertOwn(ValueError, ws.rk45, 'Y', [0.1, 0.0], 0.0, 1.0, model=self.m)
+        self.assertIn("'Y' needs a state of 4 numbers, got 2", str(e))
+        need = {'X': 2, 'Z': 2, 'XT': 3, 'Y': 4}
+        for name, n in sorted(need.items()):
+            for wrong in (1, 2, 3, 4, 5):
+                if wrong == n:
+                    continue
+                y0 = [0.01] + [0.0] * (wrong - 1)
+                self.assertOwn(ValueError, ws.rk4, name, y0, 0.0, 0.1, 2, model=self.m)
+                self.assertOwn(ValueError, ws.rk45, name, y0, 0.0, 0.1, model=self.m)
+                self.assertOwn(ValueError, ws.dop853, name, y0, 0.0, 0.1, model=self.m)
+                for method in ('rk45', 'dop853'):
+                    self.assertOwn(ValueError, ws.Stepper, name, y0, 0.0, 0.1, model=self.m,
+                                   method=method)
+
+    def test_builtin_rhs_right_length(self):
+        # the right lengths integrate; X from (psi, 0) and the psi, theta part
+        # of Y from (0, 0, psi, 0) agree (Y's last two components are X)
+        A, T = 0.01, 0.3
+        x = ws.rk45('X', [A, 0.0], 0.0, T, model=self.m, rtol=1e-12, atol=1e-15)[1]
+        y = ws.rk45('Y', [0.0, 0.0, A, 0.0], 0.0, T, model=self.m, rtol=1e-12, atol=1e-15)[1]
+        self.assertTrue(close(x[0], y[2], 1e-9) and close(x[1], y[3], 1e-9, 1e-15), (x, y))
+        self.assertEqual(len(ws.rk4('Z', [A, 0.0], 0.0, 0.1, 4, model=self.m)), 2)
+        self.assertEqual(len(ws.rk4('XT', [A, 0.0, 0.0], 0.0, 0.1, 4, model=self.m)), 3)
+
+    def test_model_only_for_builtins(self):
+        f, calls = _bomb()
+        self.assertOwn(TypeError, ws.rk45, f, [0.0], 0.0, 1.0, model=self.m)
+        self.assertOwn(TypeError, ws.rk4, f, [0.0], 0.0, 1.0, 2, model=self.m)
+        self.assertOwn(TypeError, ws.rk45, 'X', [0.01, 0.0], 0.0, 1.0)
+        self.assertOwn(TypeError, ws.rk45, 'X', [0.01, 0.0], 0.0, 1.0, model=ws.Geometry(**STD))
+        self.assertEqual(calls[0], 0)
+
+    # --- geometry and structs
+    def test_geometry_missing_field(self):
+        # was: v missing became 0, so V = 0
+        kw = dict(STD)
+        del kw['v']
+        e = self.assertOwn(TypeError, ws.model_from_geometry, **kw)
+        self.assertIn("'v'", str(e))
+        self.assertOwn(TypeError, ws.Geometry, **kw)
+        self.assertOwn(TypeError, ws.Geometry, 0.46, 0.025, 0.3, 0.75)
+        self.assertOwn(TypeError, ws.model_from_geometry)
+        self.assertOwn(TypeError, ws.Model, h=0.025, k=24.5, l=0.01)
+        self.assertOwn(TypeError, ws.Cubic, omega2=1.0)
+
+    def test_geometry_unknown_keyword(self):
+        # was: taper=40 was ignored (then alpha = 0 gave InvalidArgument from C)
+        kw = dict(STD)
+        del kw['alpha']
+        e = self.assertOwn(TypeError, ws.model_from_geometry, taper=40, **kw)
+        self.assertIn("'taper'", str(e))
+        self.assertOwn(TypeError, ws.Geometry, taper=40, **STD)
+        self.assertOwn(TypeError, ws.Model, h=0.025, k=24.5, l=0.01, V=1.0, v=1.0)
+        self.assertOwn(TypeError, ws.model_from_geometry, ws.Geometry(**STD), v=10.0)
+        self.assertOwn(TypeError, ws.Geometry, 1, 2, 3, 4, 5, 6)
+        self.assertOwn(TypeError, ws.Geometry, 0.46, R=0.46, alpha=0.025, r=0.3, d=0.75, v=30.0)
+        g = ws.Geometry(**STD)
+        with self.assertRaises(AttributeError):
+            g.V = 10.0    # the field is v
+        with self.assertRaises(AttributeError):
+            self.m.v = 10.0
+        self.assertEqual(g, ws.Geometry(*[STD[k] for k in ('R', 'alpha', 'r', 'd', 'v')]))
+
+    def test_struct_field_values(self):
+        g = ws.Geometry(**STD)
+        for bad in (None, '0.5', True, 1j):
+            with self.assertRaises(TypeError):
+                g.R = bad
+            self.assertOwn(TypeError, ws.Geometry, **dict(STD, R=bad))
+        g.v = 15    # an int is a real number
+        self.assertEqual(ws.model_from_geometry(g).V, ws.model_from_geometry(**dict(STD, v=15.0)).V)
+        st = ws.Rk45Stats()
+        with self.assertRaises(ValueError):
+            st.nfev = -1
+        with self.assertRaises(TypeError):
+            ws.Rk45Opts(rtol=1e-6, max_step=10)
+        c = ws.Contact()
+        with self.assertRaises(ValueError):
+            c.flags = 2 ** 32
+
+    # --- None, str, bool and overflow where a real number is expected
+    def test_none_is_type_error(self):
+        # was: ctypes.ArgumentError
+        m, c, g = self.m, ws.cubic_coeffs(self.m), ws.Geometry(**STD)
+        calls = [
+            (ws.field_X, m, None, 0.0), (ws.field_Z, m, 0.0, None), (ws.speed_S, m, None, 0.0),
+            (ws.contact_solve, m, None, 0.0), (ws.domain, m, 0.0, None),
+            (ws.invariant, m, None, 0.0), (ws.period, m, None), (ws.wavelength, g, None),
+            (ws.kinematic_conicity, g, None), (ws.apex_curve, m, None), (ws.base_curve, m, None),
+            (ws.energy, c, None, 0.0), (ws.kinetic, c, 0.0, None), (ws.potential, c, None),
+            (ws.momentum, c, None, 0.0), (ws.hamiltonian, c, 0.0, None),
+            (ws.hamilton_eqs, c, None, 0.0), (ws.lagrangian, c, 0.0, None), (ws.beta, c, None),
+            (ws.approx_psi, c, 0.001, None), (ws.field_Y, m, (0.0, 0.0, None, 0.0)),
+            (ws.field_Y, m, None), (ws.omega, None), (ws.model_check, None),
+        ]
+        for call in calls:
+            e = self.assertOwn(TypeError, *call)
+            self.assertNotIsInstance(e, ctypes.ArgumentError)
+        f, calls_ = _bomb()
+        for kw in ('rtol', 'atol', 'h_init', 'h_min', 'h_max'):
+            self.assertOwn(TypeError, ws.rk45, f, [0.0], 0.0, 1.0, **{kw: None})
+            self.assertOwn(TypeError, ws.Stepper, f, [0.0], 0.0, 1.0, **{kw: None})
+        self.assertOwn(TypeError, ws.rk45, f, [0.0], None, 1.0)
+        self.assertOwn(TypeError, ws.dop853, f, [0.0], 0.0, None)
+        self.assertOwn(TypeError, ws.rk4, f, [0.0], 0.0, None, 2)
+        self.assertOwn(TypeError, ws.rk4, f, [None], 0.0, 1.0, 2)
+        self.assertOwn(TypeError, ws.rk4, f, None, 0.0, 1.0, 2)
+        self.assertEqual(calls_[0], 0)
+        s = ws.Stepper(lambda t, y: [1.0], [0.0], 0.0, 1.0)
+        s.step()
+        self.assertOwn(TypeError, s.dense, None)
+
+    def test_strings_and_bools_are_not_numbers(self):
+        # float('0.01') and float(True) would have been accepted
+        self.assertOwn(TypeError, ws.period, self.m, '0.01')
+        self.assertOwn(TypeError, ws.field_X, self.m, True, 0.0)
+        f, calls = _bomb()
+        self.assertOwn(TypeError, ws.rk45, f, '12', 0.0, 1.0)   # was y0 = [1.0, 2.0]
+        self.assertOwn(TypeError, ws.rk45, f, [0.0], 0.0, 1.0, rtol='1e-6')
+        self.assertEqual(calls[0], 0)
+        # a right-hand side returning strings fails (was: converted with float)
+        with self.assertRaises(TypeError) as cm:
+            ws.rk45(lambda t, y: ['1.0'], [0.0], 0.0, 1.0)
+        self.assertIsInstance(cm.exception.__cause__, ws.CallbackError)
+        with self.assertRaises(TypeError):
+            ws.rk4(lambda t, y: '1', [0.0], 0.0, 1.0, 2)
+        # other real numbers are accepted
+        from fractions import Fraction
+        self.assertEqual(ws.period(self.m, Fraction(1, 100)), ws.period(self.m, 0.01))
+        self.assertEqual(ws.rk4(lambda t, y: [Fraction(1, 2)], (v for v in [0.0]), 0, 1, 2), [0.5])
+
+    def test_too_large_for_a_double(self):
+        self.assertOwn(ValueError, ws.period, self.m, 10 ** 400)
+        f, calls = _bomb()
+        self.assertOwn(ValueError, ws.rk45, f, [0.0], 0.0, 10 ** 400)
+        self.assertEqual(calls[0], 0)
+
+    def test_field_Y_length(self):
+        # was: a short q was padded with zeros, a long one IndexError
+        self.assertOwn(ValueError, ws.field_Y, self.m, (0.5, 1.0, 0.01))
+        self.assertOwn(ValueError, ws.field_Y, self.m, (0.5, 1.0, 0.01, 0.0, 0.0))
+        self.assertOwn(ValueError, ws.rk45, lambda t, y: [], [], 0.0, 1.0)
 
 if __name__ == '__main__':
     prog = unittest.main(exit=False, verbosity=1)

@@ -15,9 +15,32 @@ message is wheelset_strerror's; outputs come back as return values.
 
 Functions the loaded library lacks (an older 1.x) raise NotImplementedError.
 Units and meaning as in wheelset.h and wheelset(3).
+
+Arguments are checked before they reach ctypes, which would otherwise wrap
+integers silently (-1 as a size_t is 2**64 - 1) and accept anything a C
+double can hold:
+  - a real number (every double argument and field) is an int, a float or
+    any object with __float__ (numpy scalars, Fraction, Decimal); None, str,
+    bytes, complex and bool are TypeError, an int too large for a double is
+    ValueError;
+  - an integer (nsteps, max_steps, branch, direction, strerror's code) is an
+    int or any object with __index__; float (also 2.0), None and bool are
+    TypeError, a value outside the range the C function gives a meaning to
+    (nsteps >= 1, max_steps >= 0 and both <= SIZE_MAX; branch, direction and
+    code in the range of a C int) is ValueError;
+  - a state vector is a non-empty sequence (not a str) of real numbers; with
+    a built-in right-hand side its length must be the system's (ValueError);
+  - Geometry, Model and Cubic take every field, by position or keyword
+    (a missing one is TypeError, not 0); every struct rejects unknown keywords
+    (TypeError) and unknown attributes (AttributeError), so taper=40 or
+    g.V = 30 for g.v is an error, not ignored;
+  - model= is only for the built-in right-hand sides (TypeError otherwise).
+These checks are the binding's own: they do not rely on the C library
+rejecting the same mistakes.
 """
 
 import ctypes
+import operator
 import os
 
 __all__ = [
@@ -72,7 +95,83 @@ library_path = _lib._name
 # ------------------------------------------------------------------ structs
 
 
+_SIZE_MAX = 2 ** (8 * ctypes.sizeof(ctypes.c_size_t)) - 1
+_INT_MIN = -2 ** (8 * ctypes.sizeof(ctypes.c_int) - 1)
+_INT_MAX = 2 ** (8 * ctypes.sizeof(ctypes.c_int) - 1) - 1
+_UINT_MAX = 2 ** (8 * ctypes.sizeof(ctypes.c_uint)) - 1
+
+
+def _real(x, name):
+    """x as a float, or TypeError/ValueError naming the argument."""
+    if type(x) is float:
+        return x
+    if isinstance(x, (bool, str, bytes, bytearray)) or not (
+            hasattr(type(x), '__float__') or hasattr(type(x), '__index__')):
+        raise TypeError('%s must be a real number, not %s' % (name, type(x).__name__))
+    try:
+        return float(x)
+    except OverflowError:
+        raise ValueError('%s = %r is too large for a double' % (name, x)) from None
+
+
+def _int(x, name, lo, hi):
+    """x as an int in [lo, hi], or TypeError/ValueError naming the argument."""
+    if isinstance(x, bool):
+        raise TypeError('%s must be an integer, not bool' % name)
+    try:
+        v = operator.index(x)
+    except TypeError:
+        raise TypeError('%s must be an integer, not %s' % (name, type(x).__name__)) from None
+    if not lo <= v <= hi:
+        raise ValueError('%s = %d is out of range: must be from %d to %d' % (name, v, lo, hi))
+    return v
+
+
+_FIELD_RANGE = {ctypes.c_uint: (0, _UINT_MAX), ctypes.c_size_t: (0, _SIZE_MAX)}
+
+
 class _Struct(ctypes.Structure):
+    # True: every field must be given to the constructor (the input structs)
+    _required = False
+
+    def __init__(self, *args, **kw):
+        names = [f[0] for f in self._fields_]
+        cls = type(self).__name__
+        if len(args) > len(names):
+            raise TypeError('%s() takes at most %d positional arguments (%d given)'
+                            % (cls, len(names), len(args)))
+        values = dict(zip(names, args))
+        for k, v in kw.items():
+            if k not in names:
+                raise TypeError('%s() got an unexpected keyword argument %r (fields: %s)'
+                                % (cls, k, ', '.join(names)))
+            if k in values:
+                raise TypeError('%s() got multiple values for field %r' % (cls, k))
+            values[k] = v
+        if self._required:
+            missing = [n for n in names if n not in values]
+            if missing:
+                raise TypeError('%s() missing required field%s: %s' % (
+                    cls, 's' if len(missing) > 1 else '', ', '.join(repr(n) for n in missing)))
+        super().__init__()
+        for k in names:
+            if k in values:
+                setattr(self, k, values[k])
+
+    def __setattr__(self, name, value):
+        for f in self._fields_:
+            if f[0] == name:
+                if f[1] is ctypes.c_double:
+                    value = _real(value, '%s.%s' % (type(self).__name__, name))
+                else:
+                    lo, hi = _FIELD_RANGE[f[1]]
+                    value = _int(value, '%s.%s' % (type(self).__name__, name), lo, hi)
+                break
+        else:
+            raise AttributeError('%s has no field %r (fields: %s)' % (
+                type(self).__name__, name, ', '.join(f[0] for f in self._fields_)))
+        super().__setattr__(name, value)
+
     def __repr__(self):
         return '%s(%s)' % (type(self).__name__, ', '.join(
             '%s=%r' % (f[0], getattr(self, f[0])) for f in self._fields_))
@@ -84,13 +183,22 @@ class _Struct(ctypes.Structure):
     __hash__ = None
 
 
+def _empty(cls):
+    """A zero-filled struct for the library to write (no constructor checks)."""
+    return cls.__new__(cls)
+
+
 class Geometry(_Struct):
-    """Physical geometry, SI units: R [m], alpha [rad], r [m], d [m], v [m/s]."""
+    """Physical geometry, SI units: R [m], alpha [rad], r [m], d [m], v [m/s]
+    (all five required)."""
+    _required = True
     _fields_ = [(n, ctypes.c_double) for n in ('R', 'alpha', 'r', 'd', 'v')]
 
 
 class Model(_Struct):
-    """Dimensionless model (2.3.27), (2.3.64): h, k, l [1], V [1/s]."""
+    """Dimensionless model (2.3.27), (2.3.64): h, k, l [1], V [1/s] (all four
+    required)."""
+    _required = True
     _fields_ = [(n, ctypes.c_double) for n in ('h', 'k', 'l', 'V')]
 
 
@@ -102,7 +210,9 @@ class Contact(_Struct):
 
 
 class Cubic(_Struct):
-    """Taylor coefficients of X at the origin and the oscillator constants."""
+    """Taylor coefficients of X at the origin and the oscillator constants
+    (all nine required)."""
+    _required = True
     _fields_ = [(n, ctypes.c_double) for n in (
         'a01', 'b10', 'a03', 'a21', 'b30', 'b12', 'omega2', 'mu', 'nu')]
 
@@ -327,7 +437,8 @@ def version():
 
 
 def strerror(code):
-    """wheelset_strerror(code) as a str."""
+    """wheelset_strerror(code) as a str (code: an integer in the range of a C int)."""
+    code = _int(code, 'code', _INT_MIN, _INT_MAX)
     return _fn('strerror')(code).decode('utf-8', 'replace')
 
 
@@ -337,10 +448,14 @@ if version() // 10000 != ABI_MAJOR:
 
 
 def model_from_geometry(g=None, **kw):
-    """Model of a Geometry (or of keyword arguments R, alpha, r, d, v)."""
+    """Model of a Geometry, or of the keyword arguments R, alpha, r, d, v
+    (all five required; any other keyword is TypeError)."""
     if g is None:
         g = Geometry(**kw)
-    m = Model()
+    elif kw:
+        raise TypeError('model_from_geometry() takes a Geometry or keyword arguments, '
+                        'not both (got %s)' % ', '.join(sorted(kw)))
+    m = _empty(Model)
     _call('model_from_geometry', _geometry(g), ctypes.byref(m))
     return m
 
@@ -351,28 +466,28 @@ def model_check(m):
 
 
 def contact_solve(m, psi, theta):
-    c = Contact()
-    _call('contact_solve', _model(m), psi, theta, ctypes.byref(c))
+    c = _empty(Contact)
+    _call('contact_solve', _model(m), _real(psi, 'psi'), _real(theta, 'theta'), ctypes.byref(c))
     return c
 
 
 def speed_S(m, psi, theta):
-    return _out1('speed_S', _model(m), psi, theta)
+    return _out1('speed_S', _model(m), _real(psi, 'psi'), _real(theta, 'theta'))
 
 
 def field_X(m, psi, theta):
     """(dpsi/dt, dtheta/dt) [1/s]."""
-    return _outn('field_X', 2, _model(m), psi, theta)
+    return _outn('field_X', 2, _model(m), _real(psi, 'psi'), _real(theta, 'theta'))
 
 
 def field_Z(m, psi, theta):
     """(dpsi/dtau, dtheta/dtau)."""
-    return _outn('field_Z', 2, _model(m), psi, theta)
+    return _outn('field_Z', 2, _model(m), _real(psi, 'psi'), _real(theta, 'theta'))
 
 
 def field_Y(m, q):
-    """dq/dt for q = (x/d, phi, psi, theta)."""
-    q = (ctypes.c_double * 4)(*q)
+    """dq/dt for q = (x/d, phi, psi, theta) (exactly 4 numbers)."""
+    q = _vec(q, 'q', 4)
     return _outn('field_Y', 4, _model(m), q)
 
 
@@ -389,61 +504,65 @@ def omega_lorant(g):
 
 
 def cubic_coeffs(m):
-    c = Cubic()
+    c = _empty(Cubic)
     _call('cubic_coeffs', _model(m), ctypes.byref(c))
     return c
 
 
 def energy(c, psi, psidot):
-    return _out1('energy', _cubic(c), psi, psidot)
+    return _out1('energy', _cubic(c), _real(psi, 'psi'), _real(psidot, 'psidot'))
 
 
 def kinetic(c, psi, psidot):
-    return _out1('kinetic', _cubic(c), psi, psidot)
+    return _out1('kinetic', _cubic(c), _real(psi, 'psi'), _real(psidot, 'psidot'))
 
 
 def potential(c, psi):
-    return _out1('potential', _cubic(c), psi)
+    return _out1('potential', _cubic(c), _real(psi, 'psi'))
 
 
 def momentum(c, psi, psidot):
-    return _out1('momentum', _cubic(c), psi, psidot)
+    return _out1('momentum', _cubic(c), _real(psi, 'psi'), _real(psidot, 'psidot'))
 
 
 def hamiltonian(c, psi, p):
-    return _out1('hamiltonian', _cubic(c), psi, p)
+    return _out1('hamiltonian', _cubic(c), _real(psi, 'psi'), _real(p, 'p'))
 
 
 def hamilton_eqs(c, psi, p):
     """(dpsi/dt, dp/dt)."""
-    return _outn('hamilton_eqs', 2, _cubic(c), psi, p)
+    return _outn('hamilton_eqs', 2, _cubic(c), _real(psi, 'psi'), _real(p, 'p'))
 
 
 def lagrangian(c, psi, psidot):
-    return _out1('lagrangian', _cubic(c), psi, psidot)
+    return _out1('lagrangian', _cubic(c), _real(psi, 'psi'), _real(psidot, 'psidot'))
 
 
 def beta(c, A):
-    return _out1('beta', _cubic(c), A)
+    return _out1('beta', _cubic(c), _real(A, 'A'))
 
 
 def approx_psi(c, A, t):
-    return _out1('approx_psi', _cubic(c), A, t)
+    return _out1('approx_psi', _cubic(c), _real(A, 'A'), _real(t, 't'))
 
 
 def domain(m, psi, theta):
     """The DOMAIN_* flags that hold at (psi, theta)."""
     flags = ctypes.c_uint()
-    _call('domain', _model(m), psi, theta, ctypes.byref(flags))
+    _call('domain', _model(m), _real(psi, 'psi'), _real(theta, 'theta'), ctypes.byref(flags))
     return flags.value
 
 
 def apex_curve(m, psi, branch=1):
-    return _out1('apex_curve', _model(m), psi, branch)
+    """branch +1/-1 (the band around theta = 0) or +2/-2; others InvalidArgument."""
+    return _out1('apex_curve', _model(m), _real(psi, 'psi'),
+                 _int(branch, 'branch', _INT_MIN, _INT_MAX))
 
 
 def base_curve(m, psi, branch=1):
-    return _out1('base_curve', _model(m), psi, branch)
+    """branch as apex_curve."""
+    return _out1('base_curve', _model(m), _real(psi, 'psi'),
+                 _int(branch, 'branch', _INT_MIN, _INT_MAX))
 
 
 def saddles(m):
@@ -455,17 +574,17 @@ def saddles(m):
 
 
 def invariant(m, psi, theta):
-    return _out1('invariant', _model(m), psi, theta)
+    return _out1('invariant', _model(m), _real(psi, 'psi'), _real(theta, 'theta'))
 
 
 def period(m, A):
     """Exact period [s] of the orbit through (A, 0)."""
-    return _out1('period', _model(m), A)
+    return _out1('period', _model(m), _real(A, 'A'))
 
 
 def wavelength(g, A):
     """Kinematic wavelength [m] at yaw amplitude A."""
-    return _out1('wavelength', _geometry(g), A)
+    return _out1('wavelength', _geometry(g), _real(A, 'A'))
 
 
 def max_amplitude(m):
@@ -477,15 +596,18 @@ def equivalent_conicity(g):
 
 
 def kinematic_conicity(g, A):
-    return _out1('kinematic_conicity', _geometry(g), A)
+    return _out1('kinematic_conicity', _geometry(g), _real(A, 'A'))
 
 # ------------------------------------------------------------- integrators
+
+# state length of each built-in right-hand side (wheelset_rhs_*)
+_BUILTIN_N = {'X': 2, 'Z': 2, 'XT': 3, 'Y': 4}
 
 
 class _Rhs(object):
     """A right-hand side for the C integrators: a Python callable
     f(t, y) -> sequence of n derivatives, or the name of one of the
-    library's own ('X', 'Z', 'Y', 'XT', with model=)."""
+    library's own ('X', 'Z' and 'XT' (n = 2, 2, 3), 'Y' (n = 4), with model=)."""
 
     def __init__(self, f, n, model=None):
         self.error = None
@@ -495,12 +617,18 @@ class _Rhs(object):
                                  % (f, ', '.join(sorted(_BUILTIN_RHS))))
             if not isinstance(model, Model):
                 raise TypeError('the built-in right-hand side %r needs model=Model' % f)
+            if n != _BUILTIN_N[f]:
+                raise ValueError('the built-in right-hand side %r needs a state of %d numbers, '
+                                 'got %d' % (f, _BUILTIN_N[f], n))
             self.model = model   # keeps the struct alive
             self.cfunc = _BUILTIN_RHS[f]
             self.user = ctypes.cast(ctypes.pointer(model), ctypes.c_void_p)
             return
         if not callable(f):
             raise TypeError('f must be callable or one of %s' % ', '.join(sorted(_BUILTIN_RHS)))
+        if model is not None:
+            raise TypeError('model= is only for the built-in right-hand sides (%s); a Python '
+                            'f(t, y) carries its own model' % ', '.join(sorted(_BUILTIN_RHS)))
         self.f = f
         self.n = n
         self.user = None
@@ -508,11 +636,15 @@ class _Rhs(object):
         def trampoline(t, y, dydt, user):
             try:
                 d = self.f(t, y[:self.n])
+                if isinstance(d, (str, bytes, bytearray)):
+                    raise TypeError('right-hand side returned %s, expected %d numbers'
+                                    % (type(d).__name__, self.n))
                 if len(d) != self.n:
                     raise ValueError('right-hand side returned %d values, expected %d'
                                      % (len(d), self.n))
                 for i in range(self.n):
-                    dydt[i] = float(d[i])
+                    v = d[i]
+                    dydt[i] = v if type(v) is float else _real(v, 'dy/dt[%d]' % i)
                 return 0
             except OutsideDomain:
                 return 1
@@ -523,31 +655,58 @@ class _Rhs(object):
         self.cfunc = _RHS(trampoline)
 
     def check(self, rc, name):
+        e, self.error = self.error, None
         if rc == OK:
             return
-        if self.error is not None:
-            e, self.error = self.error, None
+        if e is not None:
             raise e from _ERRORS.get(rc, WheelsetError)(rc, 'wheelset_' + name)
         _raise(rc, 'wheelset_' + name)
 
 
-def _vec(y):
-    y = [float(v) for v in y]
+def _vec(y, name='y0', n=None):
+    """A C array of the numbers of the sequence y (n of them if n is given)."""
+    try:
+        if isinstance(y, (str, bytes, bytearray)):
+            raise TypeError
+        it = iter(y)
+    except TypeError:
+        raise TypeError('%s must be a sequence of numbers, not %s'
+                        % (name, type(y).__name__)) from None
+    y = [_real(v, '%s[%d]' % (name, i)) for i, v in enumerate(it)]
     if not y:
-        raise ValueError('empty state')
+        raise ValueError('%s is empty' % name)
+    if n is not None and len(y) != n:
+        raise ValueError('%s must have %d numbers, got %d' % (name, n, len(y)))
     return (ctypes.c_double * len(y))(*y)
 
 
 def _opts(rtol, atol, h_init, h_min, h_max, max_steps):
-    return Rk45Opts(ctypes.sizeof(Rk45Opts), rtol, atol, h_init, h_min, h_max, max_steps)
+    o = _empty(Rk45Opts)
+    o.size = ctypes.sizeof(Rk45Opts)
+    o.rtol = _real(rtol, 'rtol')
+    o.atol = _real(atol, 'atol')
+    o.h_init = _real(h_init, 'h_init')
+    o.h_min = _real(h_min, 'h_min')
+    o.h_max = _real(h_max, 'h_max')
+    o.max_steps = _int(max_steps, 'max_steps', 0, _SIZE_MAX)
+    return o
+
+
+def _stats():
+    st = _empty(Rk45Stats)
+    st.size = ctypes.sizeof(Rk45Stats)
+    return st
 
 
 def rk4(f, y0, t0, t1, nsteps, model=None):
-    """Classic RK4 with nsteps fixed steps from t0 to t1; returns y(t1)."""
+    """Classic RK4 with nsteps (>= 1) fixed steps from t0 to t1; returns y(t1)."""
     y = _vec(y0)
     n = len(y)
-    work = (ctypes.c_double * _fn('rk4_work_len')(n))()
+    t0 = _real(t0, 't0')
+    t1 = _real(t1, 't1')
+    nsteps = _int(nsteps, 'nsteps', 1, _SIZE_MAX)
     rhs = _Rhs(f, n, model)
+    work = (ctypes.c_double * _fn('rk4_work_len')(n))()
     rhs.check(_fn('rk4')(rhs.cfunc, rhs.user, n, t0, t1, nsteps, y, work), 'rk4')
     return list(y)
 
@@ -555,11 +714,12 @@ def rk4(f, y0, t0, t1, nsteps, model=None):
 def _adaptive(method, f, y0, t0, t_end, model, rtol, atol, h_init, h_min, h_max, max_steps):
     y = _vec(y0)
     n = len(y)
-    work = (ctypes.c_double * _fn(method + '_work_len')(n))()
-    rhs = _Rhs(f, n, model)
-    t = ctypes.c_double(t0)
+    t = ctypes.c_double(_real(t0, 't0'))
+    t_end = _real(t_end, 't_end')
     opts = _opts(rtol, atol, h_init, h_min, h_max, max_steps)
-    stats = Rk45Stats(size=ctypes.sizeof(Rk45Stats))
+    rhs = _Rhs(f, n, model)
+    work = (ctypes.c_double * _fn(method + '_work_len')(n))()
+    stats = _stats()
     rc = _fn(method)(rhs.cfunc, rhs.user, n, ctypes.byref(t), t_end, y, ctypes.byref(opts),
                      work, ctypes.byref(stats))
     rhs.check(rc, method)
@@ -572,8 +732,9 @@ def rk45(f, y0, t0, t_end, model=None, rtol=1e-6, atol=1e-6, h_init=0.0, h_min=0
 
     f(t, y) returns the n derivatives; raising OutsideDomain asks for a
     smaller step, any other exception stops the integration and is re-raised
-    (chained to the CallbackError).  f may also be 'X', 'Z', 'Y' or 'XT' with
-    model=Model: the library's own fields, evaluated in C."""
+    (chained to the CallbackError).  f may also be 'X', 'Z', 'XT' or 'Y' with
+    model=Model: the library's own fields, evaluated in C (y0 of 2, 2, 3, 4
+    numbers).  max_steps: 0 (the library's default, 10**7) up to SIZE_MAX."""
     return _adaptive('rk45', f, y0, t0, t_end, model, rtol, atol, h_init, h_min, h_max,
                      max_steps)
 
@@ -596,10 +757,12 @@ class Stepper(object):
         self.method = method
         y = _vec(y0)
         self.n = len(y)
+        t0 = _real(t0, 't0')
+        t_end = _real(t_end, 't_end')
+        opts = _opts(rtol, atol, h_init, h_min, h_max, max_steps)
+        self.rhs = _Rhs(f, self.n, model)
         length = _fn(method + '_work_len')(self.n)
         self.state = (ctypes.c_double * length)()
-        self.rhs = _Rhs(f, self.n, model)
-        opts = _opts(rtol, atol, h_init, h_min, h_max, max_steps)
         self.rhs.check(_fn(method + '_init')(self.rhs.cfunc, self.rhs.user, self.n, t0, y,
                                              t_end, ctypes.byref(opts), self.state, length),
                        method + '_init')
@@ -616,22 +779,28 @@ class Stepper(object):
         """(t, y, Rk45Stats) of the current point."""
         t = ctypes.c_double()
         y = (ctypes.c_double * self.n)()
-        stats = Rk45Stats(size=ctypes.sizeof(Rk45Stats))
+        stats = _stats()
         _call(self.method + '_get', self.state, ctypes.byref(t), y, ctypes.byref(stats))
         return t.value, list(y), stats
 
     def dense(self, t):
         """y(t) for t inside the last accepted step."""
-        return list(_outn(self.method + '_dense', self.n, self.state, t))
+        return list(_outn(self.method + '_dense', self.n, self.state, _real(t, 't')))
 
     def event(self, g, t_after, direction=0):
         """First root of g(t, y) in (t_after, end of the last step]:
-        (t_root, y_root), or None."""
+        (t_root, y_root), or None.  direction > 0 rising, < 0 falling, 0 both
+        (an integer in the range of a C int)."""
+        if not callable(g):
+            raise TypeError('g must be callable, not %s' % type(g).__name__)
+        t_after = _real(t_after, 't_after')
+        direction = _int(direction, 'direction', _INT_MIN, _INT_MAX)
         err = []
 
         def trampoline(t, y, out, user):
             try:
-                out[0] = float(g(t, y[:self.n]))
+                v = g(t, y[:self.n])
+                out[0] = v if type(v) is float else _real(v, 'g(t, y)')
                 return 0
             except BaseException as e:
                 err.append(e)
