@@ -118,20 +118,23 @@ $(BUILD)/tests/oracle/%.o: tests/oracle/%.c tests/oracle/*.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(TEST_CFLAGS) -c $< -o $@
 
-$(BUILD)/tests/%: tests/%.c $(STATIC) $(ORACLE_OBJ) $(wildcard tests/*.h tests/oracle/*.h) include/wheelset.h
+$(BUILD)/tests/%: tests/%.c $(STATIC) $(ORACLE_OBJ) $(wildcard tests/*.h tests/oracle/*.h tests/reference/*.h) include/wheelset.h \
+                  $(BUILD)/tests/documented_codes.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) -Itests $(TEST_CFLAGS) $< $(ORACLE_OBJ) $(STATIC) -lcmocka -lm $(TEST_LDLIBS) $(LDFLAGS_EXTRA) -o $@
+	$(CC) $(CPPFLAGS) -Itests -I$(BUILD)/tests $(TEST_CFLAGS) $< $(ORACLE_OBJ) $(STATIC) -lcmocka -lm $(TEST_LDLIBS) $(LDFLAGS_EXTRA) -o $@
 
 # The header alone compiles as C89, C99, C11 and, when a C++ compiler is
 # present, as C++98 and C++17, all with -Wall -Wextra -pedantic -Werror.
 CXX ?= c++
 HDR_FLAGS := -Iinclude -Wall -Wextra -pedantic -Werror -fsyntax-only
+# the initialiser macros, used as a C89 / C++98 caller would
+HDR_INIT_PROBE := void ws_probe(void); void ws_probe(void) { wheelset_rk45_opts o = WHEELSET_RK45_OPTS_INIT; wheelset_rk45_stats s = WHEELSET_RK45_STATS_INIT; (void)o; (void)s; }
 check-header:
 	@for std in c89 c99 c11; do \
-	    printf '#include "wheelset.h"\nint wheelset_header_probe;\n' | \
+	    printf '#include "wheelset.h"\nint wheelset_header_probe;\n$(HDR_INIT_PROBE)\n' | \
 	    $(CC) -std=$$std $(HDR_FLAGS) -x c - || exit 1; done
 	@if command -v $(CXX) >/dev/null 2>&1; then for std in c++98 c++17; do \
-	    printf '#include "wheelset.h"\nint wheelset_header_probe;\n' | \
+	    printf '#include "wheelset.h"\nint wheelset_header_probe;\n$(HDR_INIT_PROBE)\n' | \
 	    $(CXX) -std=$$std $(HDR_FLAGS) -x c++ - || exit 1; done; \
 	    else echo "check-header: no C++ compiler ($(CXX)), C++ skipped"; fi
 	@echo "check-header: wheelset.h compiles alone as C89, C99, C11, C++98, C++17"

@@ -70,10 +70,8 @@ static run_result run_orbit(driver drv, double tol, double t_end, int reps)
     int r;
     memset(&res, 0, sizeof res);
     for (r = 0; r < reps; r++) {
-        wheelset_rk45_opts o;
+        wheelset_rk45_opts o = WHEELSET_RK45_OPTS_INIT;
         double t = 0.0, y[2] = { 0.2, 0.0 }, t0;
-        memset(&o, 0, sizeof o);
-        o.size = sizeof o;
         o.rtol = tol;
         o.atol = tol;
         res.st.size = sizeof res.st;
@@ -177,16 +175,12 @@ static void table_overhead(void)
         for (i = 0; i < 3; i++) {
             enum { REPS = 15 };
             double s[REPS];
-            wheelset_rk45_stats st;
+            wheelset_rk45_stats st = WHEELSET_RK45_STATS_INIT;
             int r;
-            memset(&st, 0, sizeof st);
             for (r = 0; r < REPS; r++) {
-                wheelset_rk45_opts o;
+                wheelset_rk45_opts o = WHEELSET_RK45_OPTS_INIT;
                 double t = 0.0, y[2] = { 1.0, 0.0 }, t0;
-                memset(&o, 0, sizeof o);
-                o.size = sizeof o;
                 o.rtol = o.atol = tols[i];
-                st.size = sizeof st;
                 t0 = bench_now();
                 methods[mi].drv(rhs_harmonic, NULL, 2, &t, 200.0 * 3.141592653589793, y, &o, work, &st);
                 s[r] = (bench_now() - t0) * 1e9 / (double)(st.naccept + st.nreject);

@@ -636,14 +636,12 @@ static int trace(wheelset_rhs f, void *user, const double y0[2], int dir, double
 {
     size_t len = wheelset_rk45_work_len(2);
     double *state = xmalloc(sizeof(double) * len);
-    wheelset_rk45_opts o;
+    wheelset_rk45_opts o = WHEELSET_RK45_OPTS_INIT;
     section sec;
     double t = 0.0, y[2], dy[2], nrm, next = dt, travelled = 0.0, lastx = y0[0], lasty = y0[1];
     int closed = 0, rc;
     size_t nsteps = 0;
 
-    memset(&o, 0, sizeof o);
-    o.size = sizeof o;
     o.rtol = 1e-10;
     o.atol = 1e-12;
     o.h_max = 20.0 * dt;
@@ -1072,10 +1070,8 @@ static void sample_rk45(wheelset_rhs f, void *user, size_t n, const double *y0, 
 {
     size_t len = wheelset_rk45_work_len(n);
     double *state = xmalloc(sizeof(double) * len), t = 0.0;
-    wheelset_rk45_opts o;
+    wheelset_rk45_opts o = WHEELSET_RK45_OPTS_INIT;
     int i = 0;
-    memset(&o, 0, sizeof o);
-    o.size = sizeof o;
     o.rtol = 1e-11;
     o.atol = 1e-13;
     check(wheelset_rk45_init(f, user, n, 0.0, y0, T, &o, state, len), "rk45 init");

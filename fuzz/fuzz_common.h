@@ -15,8 +15,11 @@
  *
  * Contract checks (abort() with a message on violation, so that libFuzzer
  * and the replay driver report it):
- *   - the code is WHEELSET_OK or a documented negative WHEELSET_E* code (the
- *     wheelset_rhs functions: 0, +1 or a negative code);
+ *   - the code is WHEELSET_OK or one of the codes the header documents for
+ *     that function (its "Error codes:" line; +1 for the wheelset_rhs
+ *     functions): every direct call of a public function in a harness goes
+ *     through tests/doc_codes.h (WS_DOC_WRAP), and fz_check checks the code
+ *     again by the function's name;
  *   - on failure the output buffer still holds the sentinel byte for byte;
  *   - on success the output doubles are finite;
  *   - every call is repeated and must give the same code and the same bits
@@ -38,6 +41,11 @@
 #include <time.h>
 
 #include "wheelset.h"
+
+/* every direct call of a public function below and in the harnesses is
+ * checked against the header's "Error codes:" lists (abort() otherwise) */
+#define WS_DOC_WRAP
+#include "doc_codes.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -181,11 +189,19 @@ static inline void fz_fail(const char *fn, const char *what, int rc)
     abort();
 }
 
+/* rc is a code of the library at all (any function) */
 static inline int fz_documented(int rc)
 {
     return rc == WHEELSET_OK || rc == WHEELSET_EINVAL || rc == WHEELSET_EDOMAIN
            || rc == WHEELSET_ESINGULAR || rc == WHEELSET_ESTEP || rc == WHEELSET_EMAXSTEPS
            || rc == WHEELSET_ECALLBACK || rc == WHEELSET_ENOCONV;
+}
+
+/* rc is WHEELSET_OK or in the documented list of the public function fn
+ * (exact name; an unknown name fails) */
+static inline int fz_documented_for(const char *fn, int rc)
+{
+    return ws_doc_allows_name(fn, rc);
 }
 
 static inline int fz_is_sentinel(const unsigned char *buf, size_t n)
@@ -203,8 +219,9 @@ static inline int fz_is_sentinel(const unsigned char *buf, size_t n)
 static inline void fz_check(const char *fn, int rc, const unsigned char *buf, int ndoubles, int rhs)
 {
     int k;
-    if (rhs ? (rc > 1 || (rc < 0 && !fz_documented(rc))) : !fz_documented(rc))
-        fz_fail(fn, "undocumented return code", rc);
+    (void)rhs; /* +1 is in the lists of the wheelset_rhs functions only */
+    if (!fz_documented_for(fn, rc))
+        fz_fail(fn, "a return code its documentation does not list", rc);
     if (rc != 0) {
         if (!fz_is_sentinel(buf, FZ_OUT_MAX))
             fz_fail(fn, "output written on failure", rc);

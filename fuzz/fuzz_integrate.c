@@ -35,11 +35,16 @@ typedef struct method {
                  int *found, double *t_root, double *y_root);
 } method;
 
+/* through checked wrappers: every code must be in the function's documented
+ * list (tests/doc_codes.h, abort() otherwise) */
+WS_DOC_CHECKED_METHOD(rk45)
+WS_DOC_CHECKED_METHOD(dop853)
 static const method methods[2] = {
-    { "wheelset_rk45", wheelset_rk45_work_len, wheelset_rk45, wheelset_rk45_init,
-      wheelset_rk45_step, wheelset_rk45_get, wheelset_rk45_dense, wheelset_rk45_event },
-    { "wheelset_dop853", wheelset_dop853_work_len, wheelset_dop853, wheelset_dop853_init,
-      wheelset_dop853_step, wheelset_dop853_get, wheelset_dop853_dense, wheelset_dop853_event },
+    { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45, ws_doc_chk_rk45_init,
+      ws_doc_chk_rk45_step, ws_doc_chk_rk45_get, ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event },
+    { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853, ws_doc_chk_dop853_init,
+      ws_doc_chk_dop853_step, ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
+      ws_doc_chk_dop853_event },
 };
 
 typedef struct sys {
@@ -211,7 +216,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     {
         double w4[4 * NMAX];
         size_t nsteps = fz_byte(&r) & 63u;
-        int bad = !finite_n(y0, n) || !isfinite(t0) || !isfinite(t1) || !isfinite(t1 - t0) || nsteps == 0;
+        /* a span wider than DBL_MAX (t1 - t0 overflows) is valid (issue 11 item 7) */
+        int bad = !finite_n(y0, n) || !isfinite(t0) || !isfinite(t1) || nsteps == 0;
         s.calls = 0;
         memcpy(y, y0, sizeof y);
         rc = wheelset_rk4(rhs, &s, n, t0, t1, nsteps, y, w4);

@@ -19,7 +19,10 @@
  *     state, no allocation, no I/O, no errno.  Results go to out-pointers.
  *   - Functions return WHEELSET_OK (0) or a negative WHEELSET_E* code.  On
  *     failure the outputs are left untouched; WHEELSET_OK is never returned
- *     with a non-finite output.
+ *     with a non-finite output.  A line of each function's comment, of
+ *     the form "Error codes: LIST.", lists every code it can return
+ *     besides WHEELSET_OK, and no other is returned (the test suite checks
+ *     every code it sees against these lines).
  *   - Angles in radians.  In the dimensionless API lengths are in units of d
  *     (half the distance of the rail axes); time is physical: V = v h / d has
  *     unit 1/s, fields are rates in 1/s.
@@ -69,7 +72,8 @@ extern "C" {
 #define WHEELSET_VERSION_NUMBER \
     (10000 * WHEELSET_VERSION_MAJOR + 100 * WHEELSET_VERSION_MINOR + WHEELSET_VERSION_PATCH)
 
-/* 10000*major + 100*minor + patch of the library actually linked. */
+/* 10000*major + 100*minor + patch of the library actually linked.
+ * Error codes: none. */
 WHEELSET_API int wheelset_version(void);
 
 /* ------------------------------------------------------------ error codes */
@@ -110,10 +114,12 @@ typedef struct wheelset_model {
 
 /* Converts a geometry to the model (2.3.27), (2.3.64).
  * WHEELSET_EINVAL: NULL, non-finite field, R <= 0, alpha outside (0, pi/2),
- * r < 0, d <= 0, or a resulting model that fails wheelset_model_check. */
+ * r < 0, d <= 0, or a resulting model that fails wheelset_model_check.
+ * Error codes: WHEELSET_EINVAL. */
 WHEELSET_API int wheelset_model_from_geometry(const wheelset_geometry *g, wheelset_model *m);
 
-/* WHEELSET_OK when m is physical (see wheelset_model), else WHEELSET_EINVAL. */
+/* WHEELSET_OK when m is physical (see wheelset_model), else WHEELSET_EINVAL.
+ * Error codes: WHEELSET_EINVAL. */
 WHEELSET_API int wheelset_model_check(const wheelset_model *m);
 
 /* ------------------------------------------------------ constraint solver */
@@ -138,7 +144,8 @@ typedef struct wheelset_contact {
  * cos(theta+gamma) = +W/sqrt(1+h^2).  Outside the apex/base limits the
  * closed form still solves the equations of the unbounded cones; flags tell.
  * Errors: EINVAL (NULL, non-finite, non-physical m), EDOMAIN (|psi| >= pi/2,
- * |h tan psi| >= 1). */
+ * |h tan psi| >= 1, or a result would overflow).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_contact_solve(const wheelset_model *m, double psi, double theta,
                                         wheelset_contact *c);
 
@@ -153,21 +160,26 @@ WHEELSET_API int wheelset_contact_solve(const wheelset_model *m, double psi, dou
  *   S = V W/(cos psi D)    [1/s].
  * All return EINVAL (NULL, non-finite, non-physical m), EDOMAIN (|psi| >= pi/2,
  * |h tan psi| >= 1); those with S return ESINGULAR where D = 0 (the singular
- * curves (3.1.11)) or S overflows. */
+ * curves (3.1.11)) or S or a rate overflows. */
 
-/* S = X3 = d tau/dt, the speed factor (3.2.1) [1/s]. */
+/* S = X3 = d tau/dt, the speed factor (3.2.1) [1/s].
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR. */
 WHEELSET_API int wheelset_speed_S(const wheelset_model *m, double psi, double theta, double *S);
 
-/* X = (d psi/dt, d theta/dt) [1/s], (3.1.1)-(3.1.2) corrected. */
+/* X = (d psi/dt, d theta/dt) [1/s], (3.1.1)-(3.1.2) corrected.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR. */
 WHEELSET_API int wheelset_field_X(const wheelset_model *m, double psi, double theta, double out[2]);
 
 /* Z = (d psi/d tau, d theta/d tau) = X/S, (3.2.5)-(3.2.6) corrected:
  * Z = (-sin theta, h^2 sin psi (k - G)/(cos^2 psi - h^2 sin^2 psi)).
- * Regular across the singular curves of S (no ESINGULAR). */
+ * Regular across the singular curves of S (no ESINGULAR; EDOMAIN also when
+ * Z2 would overflow).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_field_Z(const wheelset_model *m, double psi, double theta, double out[2]);
 
 /* Y: q = (x/d, phi, psi, theta) -> dq/dt = (V/h, G S, X1, X2) [1/s].
- * x/d and phi are cyclic (must be finite, do not enter the rates). */
+ * x/d and phi are cyclic (must be finite, do not enter the rates).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR. */
 WHEELSET_API int wheelset_field_Y(const wheelset_model *m, const double q[4], double dq[4]);
 
 /* Right-hand sides of type wheelset_rhs for the integrators; user points to
@@ -179,7 +191,14 @@ WHEELSET_API int wheelset_field_Y(const wheelset_model *m, const double q[4], do
  *   wheelset_rhs_Z:  y = (psi, theta), n = 2, time tau;
  *   wheelset_rhs_Y:  y = (x/d, phi, psi, theta), n = 4, time t [s];
  *   wheelset_rhs_XT: y = (psi, theta, tau), n = 3: X extended by
- *                    d tau/dt = S (3.2.1), time t [s]. */
+ *                    d tau/dt = S (3.2.1), time t [s].
+ * They read y[0 .. n) and write dydt[0 .. n) for their n, and cannot check
+ * the length of the caller's arrays (wheelset_rhs passes no n): every
+ * integrator of this library rejects them with WHEELSET_EINVAL when its n is
+ * not theirs, also through the shared library (the addresses compared are
+ * the canonical ones the dynamic linker gives the caller); a caller's own
+ * integrator must pass arrays of that length.
+ * Error codes: +1, WHEELSET_EINVAL. */
 WHEELSET_API int wheelset_rhs_X(double t, const double *y, double *dydt, void *user);
 WHEELSET_API int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user);
 WHEELSET_API int wheelset_rhs_Y(double t, const double *y, double *dydt, void *user);
@@ -199,22 +218,30 @@ typedef struct wheelset_cubic {
 } wheelset_cubic;
 
 /* omega = |V|/(h (1-l) sqrt(k-1+l)) [rad/s], (3.1.19); equals Lorant's (1.2.3).
- * EINVAL for NULL or a non-physical model. */
+ * EINVAL for NULL or a non-physical model; EDOMAIN when omega would overflow
+ * (e.g. |V| near DBL_MAX).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_omega(const wheelset_model *m, double *omega);
 
 /* Klingel's omega_K = |v| sqrt(h/(d-hat R-hat)) [rad/s], (1.2.2) with
  * d-hat = d - r h/sqrt(1+h^2) (3.1.21), R-hat = R - h d-hat (3.1.22).
  * Not the model's frequency unless r = 0: omega = omega_K sqrt(d/d-hat).
- * EINVAL as wheelset_model_from_geometry. */
+ * EINVAL as wheelset_model_from_geometry; EDOMAIN when omega_K would overflow.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_omega_klingel(const wheelset_geometry *g, double *omega);
 
-/* Lorant's omega_L = |v| sqrt(h d/(d-hat^2 R-hat)) [rad/s], (1.2.3), (3.1.23). */
+/* Lorant's omega_L = |v| sqrt(h d/(d-hat^2 R-hat)) [rad/s], (1.2.3), (3.1.23).
+ * Errors as wheelset_omega_klingel.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_omega_lorant(const wheelset_geometry *g, double *omega);
 
 /* Exact closed forms of the coefficients of wheelset_cubic for the corrected
  * field (derived symbolically once; see src/analysis.c).  omega2 == -a01 b10.
  * For small h: mu/omega2 -> 5/6, nu -> -4 (the thesis' -7/6, -3 belong to
- * the printed field).  EINVAL for NULL or a non-physical model. */
+ * the printed field).  EINVAL for NULL or a non-physical model; EDOMAIN when
+ * a coefficient would overflow (e.g. |V| near 1e300 or tiny h: a03 grows as
+ * V/h^4, omega2 as V^2/h^2).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *c);
 
 /* -------------------------------------------------------- reduced oscillator */
@@ -226,28 +253,37 @@ WHEELSET_API int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *
  * nu = 0) and for large |s|.  Errors: EINVAL (NULL, non-finite input),
  * EDOMAIN (the result overflows, e.g. e^(nu psi^2) > DBL_MAX). */
 
-/* E = T + U (3.3.18). */
+/* E = T + U (3.3.18).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_energy(const wheelset_cubic *c, double psi, double psidot, double *E);
-/* T = (1/2) psidot^2 e^(nu psi^2) (3.3.14). */
+/* T = (1/2) psidot^2 e^(nu psi^2) (3.3.14).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_kinetic(const wheelset_cubic *c, double psi, double psidot, double *T);
-/* U = int_0^psi (omega2 s + mu s^3) e^(nu s^2) ds (3.3.12)-(3.3.13). */
+/* U = int_0^psi (omega2 s + mu s^3) e^(nu s^2) ds (3.3.12)-(3.3.13).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_potential(const wheelset_cubic *c, double psi, double *U);
-/* p = psidot e^(nu psi^2) (3.3.63). */
+/* p = psidot e^(nu psi^2) (3.3.63).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_momentum(const wheelset_cubic *c, double psi, double psidot, double *p);
 /* H(psi, p) = (1/2) p^2 e^(-nu psi^2) + U(psi) ((3.3.67) corrected), so that
- * H(psi, p(psi, psidot)) = E(psi, psidot). */
+ * H(psi, p(psi, psidot)) = E(psi, psidot).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_hamiltonian(const wheelset_cubic *c, double psi, double p, double *H);
 /* out = (dpsi/dt, dp/dt) = (p e^(-nu psi^2),
- *        nu psi p^2 e^(-nu psi^2) - (omega2 psi + mu psi^3) e^(nu psi^2)) (3.3.68). */
+ *        nu psi p^2 e^(-nu psi^2) - (omega2 psi + mu psi^3) e^(nu psi^2)) (3.3.68).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_hamilton_eqs(const wheelset_cubic *c, double psi, double p, double out[2]);
-/* L = T - U ((3.3.70) corrected, (3.3.73)). */
+/* L = T - U ((3.3.70) corrected, (3.3.73)).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_lagrangian(const wheelset_cubic *c, double psi, double psidot, double *L);
 /* beta = sqrt(omega2 + A^2 (3 mu + nu omega2)/4) [rad/s], (3.3.104)-(3.3.105):
  * the first-order perturbation frequency of the orbit with amplitude A.
- * EDOMAIN when omega2 <= 0 or the radicand is negative. */
+ * EDOMAIN when omega2 <= 0 or the radicand is negative.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_beta(const wheelset_cubic *c, double A, double *beta);
 /* psi(t) ~ A cos(beta t) + A^3 (mu - nu omega2)/(32 beta^2) (cos 3 beta t - cos beta t)
- * (3.3.106), with beta of wheelset_beta; errors as wheelset_beta. */
+ * (3.3.106), with beta of wheelset_beta; errors as wheelset_beta.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_approx_psi(const wheelset_cubic *c, double A, double t, double *psi);
 
 /* ------------------------------------------------------------- phase plane */
@@ -262,7 +298,8 @@ WHEELSET_API int wheelset_approx_psi(const wheelset_cubic *c, double A, double t
  * state functions it returns WHEELSET_OK with flags = 0 where tangency is
  * impossible (|h tan psi| >= 1).  The physical region (PHYSICAL set) lies
  * inside REGULAR.  Errors: EINVAL (NULL, non-finite, non-physical m),
- * EDOMAIN (|psi| >= pi/2, where the Euler angles are singular). */
+ * EDOMAIN (|psi| >= pi/2, where the Euler angles are singular).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_domain(const wheelset_model *m, double psi, double theta, unsigned *flags);
 
 /* Restriction curves theta(psi) of the apex (3.1.7) and base-circle (3.1.9)
@@ -274,7 +311,8 @@ WHEELSET_API int wheelset_domain(const wheelset_model *m, double psi, double the
  * branch +2 / -2 give the other two of (3.1.7)/(3.1.9): theta = +-(a + b).
  * Errors: EINVAL (NULL, non-finite, non-physical m, other branch values),
  * EDOMAIN (|psi| >= pi/2, |h tan psi| >= 1, or no curve at this psi: the
- * argument of arccos exceeds 1). */
+ * argument of arccos exceeds 1).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_apex_curve(const wheelset_model *m, double psi, int branch, double *theta);
 WHEELSET_API int wheelset_base_curve(const wheelset_model *m, double psi, int branch, double *theta);
 
@@ -285,7 +323,8 @@ WHEELSET_API int wheelset_base_curve(const wheelset_model *m, double psi, int br
  * not reported.)  On success psi[0] = -psi_s, psi[1] = +psi_s and
  * *count = 2, or *count = 0 and psi untouched when there is no saddle.
  * On S these are the points where D = 0 touches the closure of the physical
- * region.  EINVAL for NULL or a non-physical model. */
+ * region.  EINVAL for NULL or a non-physical model.
+ * Error codes: WHEELSET_EINVAL. */
 WHEELSET_API int wheelset_saddles(const wheelset_model *m, double psi[2], int *count);
 
 /* ------------------------------------------------------------- integrators */
@@ -310,25 +349,33 @@ typedef int (*wheelset_rhs)(double t, const double *y, double *dydt, void *user)
  * y overwritten with the new state.
  * wheelset_rk4: nsteps steps from t0 to t1 (t1 < t0 goes backwards) at the
  * nodes t0 + i dt, dt = (t1 - t0)/nsteps; the last step ends exactly at t1
- * (no sliver step); t0 == t1 returns WHEELSET_OK without calling f.
+ * (no sliver step); t0 == t1 returns WHEELSET_OK without calling f.  Any
+ * span of finite t0, t1 works: a few ulp or subnormal (dt then is formed
+ * without losing the increment), or wider than DBL_MAX (-1e308 to 1e308;
+ * the nodes are formed from dt/2).
  *
  * Errors (y untouched on every error, also after some steps were taken):
  *   WHEELSET_EINVAL     NULL f, y or work, n == 0, nsteps == 0, non-finite
- *                       t, dt, t0, t1 or y;
+ *                       t, dt, t0, t1, t + dt or y, a built-in right-hand
+ *                       side (wheelset_rhs_X, ...) with another n than its
+ *                       own;
  *   WHEELSET_ECALLBACK  f returned non-zero; with no step control a
  *                       "retry with a smaller step" (> 0) cannot be honoured,
  *                       so it stops like < 0;
  *   WHEELSET_EDOMAIN    a step produced a non-finite state (f returned
- *                       NaN/Inf, or the solution overflowed). */
+ *                       NaN/Inf, or the solution overflowed).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_EDOMAIN. */
 WHEELSET_API size_t wheelset_rk4_work_len(size_t n);
 WHEELSET_API int wheelset_rk4_step(wheelset_rhs f, void *user, size_t n, double t, double dt,
                                    double *y, double *work);
 WHEELSET_API int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1,
                               size_t nsteps, double *y, double *work);
 
-/* Options of the adaptive integrator.  Set size = sizeof(wheelset_rk45_opts);
- * the library reads only the fields that fit in size (the others take their
- * defaults).  A NULL opts gives all defaults.
+/* Options of the adaptive integrator.  Set size = sizeof(wheelset_rk45_opts),
+ * best with WHEELSET_RK45_OPTS_INIT; the library reads only the fields that
+ * fit in size (the others take their defaults), and a size that does not
+ * cover rtol (e.g. left 0) is WHEELSET_EINVAL.  A NULL opts gives all
+ * defaults, the same as WHEELSET_RK45_OPTS_INIT.
  *   rtol, atol  relative and absolute tolerance, > 0 (default 1e-6 each);
  *   h_init      first step [time units], 0 = automatic (Hairer's algorithm);
  *   h_min       smallest step, 0 = none; a step rejected at h_min fails with
@@ -345,8 +392,16 @@ typedef struct wheelset_rk45_opts {
     size_t max_steps;
 } wheelset_rk45_opts;
 
-/* Statistics.  Set size = sizeof(wheelset_rk45_stats); the library writes
- * only the fields that fit in size.  nfev counts every call of f (including
+/* Initialisers (C89): the size and the defaults of every field, e.g.
+ *   wheelset_rk45_opts o = WHEELSET_RK45_OPTS_INIT;  o.rtol = 1e-9;
+ *   wheelset_rk45_stats st = WHEELSET_RK45_STATS_INIT; */
+#define WHEELSET_RK45_OPTS_INIT { sizeof(wheelset_rk45_opts), 1e-6, 1e-6, 0.0, 0.0, 0.0, 10000000 }
+#define WHEELSET_RK45_STATS_INIT { sizeof(wheelset_rk45_stats), 0, 0, 0, 0.0 }
+
+/* Statistics.  Set size = sizeof(wheelset_rk45_stats) (or
+ * WHEELSET_RK45_STATS_INIT); the library writes only the fields that fit in
+ * size, and a non-NULL stats whose size does not cover nfev is
+ * WHEELSET_EINVAL.  nfev counts every call of f (including
  * the starting-step probe), naccept/nreject the accepted/rejected steps,
  * h_last the signed size of the last accepted step (0 before any). */
 typedef struct wheelset_rk45_stats {
@@ -372,7 +427,11 @@ WHEELSET_API size_t wheelset_rk45_work_len(size_t n);
  * growth right after a rejection); inside a dead band 0.11 <= err <= 0.445
  * h is kept unchanged (no pow()).  Starting step: HNW I, II.4, unless
  * h_init is given.  f is never evaluated beyond t_end; a step that would
- * end within 1% of t_end is stretched to land on it.
+ * end within 1% of t_end is stretched to land on it.  Steps shorter than
+ * the resolution of t (8 eps |t|) are raised to it (never above h_max),
+ * except the last one, which may be of any size: a span of a single ulp or
+ * a subnormal one is one step of exactly the span, and -1e308 to 1e308
+ * (a span wider than DBL_MAX) works as well.
  * Special cases: t_end == *t returns WHEELSET_OK without calling f.  A
  * non-finite error estimate or new state rejects the step and shrinks h by 5,
  * as does f returning > 0 (a state outside its domain).  f returning > 0 at
@@ -386,11 +445,15 @@ WHEELSET_API size_t wheelset_rk45_work_len(size_t n);
  * every return except WHEELSET_EINVAL.  work: wheelset_rk45_work_len(n)
  * doubles.
  * Errors: WHEELSET_EINVAL (NULL f, t, y or work, n == 0, non-finite *t, t_end
- * or y, rtol or atol <= 0 or NaN, h_init/h_min/h_max < 0 or non-finite,
- * h_min > h_max > 0); WHEELSET_ECALLBACK (f returned < 0, or f failed or gave
- * a non-finite value at the initial point); WHEELSET_ESTEP (a step rejected
- * at h_min, h below the resolution of t, or 150 consecutive rejections, <= 900
- * calls of f); WHEELSET_EMAXSTEPS (max_steps step attempts). */
+ * or y, a built-in right-hand side with another n than its own, opts or
+ * stats with a size not covering its first field, rtol or atol <= 0 or NaN,
+ * h_init/h_min/h_max < 0 or non-finite, h_min > h_max > 0);
+ * WHEELSET_ECALLBACK (f returned < 0, or f failed or gave a non-finite value
+ * at the initial point); WHEELSET_ESTEP (a step rejected at h_min or at the
+ * resolution of t, h_max below the resolution of t, or 150 consecutive
+ * rejections, <= 900 calls of f); WHEELSET_EMAXSTEPS (max_steps step
+ * attempts: e.g. a span of 1e308 with h_max = 1e300).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_ESTEP, WHEELSET_EMAXSTEPS. */
 WHEELSET_API int wheelset_rk45(wheelset_rhs f, void *user, size_t n, double *t, double t_end,
                                double *y, const wheelset_rk45_opts *opts, double *work,
                                wheelset_rk45_stats *stats);
@@ -399,9 +462,12 @@ WHEELSET_API int wheelset_rk45(wheelset_rhs f, void *user, size_t n, double *t, 
  * of wheelset_rk45_work_len(n) doubles (an array of doubles only, layout
  * private); f and user are passed on every call, so the state can be copied
  * with memcpy and several states can share one f.  Every call checks the
- * state's header (magic number, counters, times, tolerances, step limits,
- * flags): a state not written by a successful init, or whose header was
- * overwritten, counts as not initialised (EINVAL, no undefined behaviour).
+ * state's header (magic number, n, counters, times, steps, tolerances, step
+ * limits, flags) against a check word the library rewrites after every
+ * change and checks every field's range: a state not written by a
+ * successful init, or with any header word changed (to any other value,
+ * NaN, Inf, ...), counts as not initialised (EINVAL, no undefined
+ * behaviour, nothing read beyond the header).
  * The vectors are not checked beyond what the calls compute (a non-finite
  * interpolant is EDOMAIN).
  *
@@ -410,7 +476,8 @@ WHEELSET_API int wheelset_rk45(wheelset_rhs f, void *user, size_t n, double *t, 
  * the starting step (no call when t_end == t0).  state_len is the caller's
  * length in doubles.  Errors: WHEELSET_EINVAL as wheelset_rk45 or state_len
  * < wheelset_rk45_work_len(n); WHEELSET_ECALLBACK (f failed or non-finite at
- * t0).  After an error the state is unusable (other calls give EINVAL). */
+ * t0).  After an error the state is unusable (other calls give EINVAL).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_ECALLBACK. */
 WHEELSET_API int wheelset_rk45_init(wheelset_rhs f, void *user, size_t n, double t0,
                                     const double *y0, double t_end,
                                     const wheelset_rk45_opts *opts, double *state,
@@ -418,14 +485,18 @@ WHEELSET_API int wheelset_rk45_init(wheelset_rhs f, void *user, size_t n, double
 
 /* One accepted step (rejected trials included); on success the new point is
  * written to *t and y (each may be NULL).  At t_end it returns WHEELSET_OK
- * without work.  Errors: EINVAL (NULL f, state not initialised),
- * ECALLBACK, ESTEP, EMAXSTEPS as wheelset_rk45; then the state keeps the
- * last accepted point (wheelset_rk45_get) and *t, y are untouched. */
+ * without work.  Errors: EINVAL (NULL f, state not initialised, a built-in
+ * right-hand side whose n is not the state's), ECALLBACK, ESTEP, EMAXSTEPS
+ * as wheelset_rk45; then the state keeps the
+ * last accepted point (wheelset_rk45_get) and *t, y are untouched.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_ESTEP, WHEELSET_EMAXSTEPS. */
 WHEELSET_API int wheelset_rk45_step(wheelset_rhs f, void *user, double *state, double *t,
                                     double *y);
 
 /* The current point (*t, y; each may be NULL) and the statistics (may be
- * NULL) of a state.  EINVAL when state is not initialised. */
+ * NULL) of a state.  EINVAL when state is not initialised or stats->size
+ * does not cover nfev (nothing written).
+ * Error codes: WHEELSET_EINVAL. */
 WHEELSET_API int wheelset_rk45_get(const double *state, double *t, double *y,
                                    wheelset_rk45_stats *stats);
 
@@ -434,7 +505,8 @@ WHEELSET_API int wheelset_rk45_get(const double *state, double *t, double *y,
  * (Math. Comp. 46 (1986) 135-150, as in Hairer's DOPRI5); exact at both
  * ends.  Before the first step only t = the current t is allowed.  No call
  * of f.  Errors: EINVAL (NULL, non-finite t, t outside the last step, state
- * not initialised), EDOMAIN (the interpolant overflows). */
+ * not initialised), EDOMAIN (the interpolant overflows).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_rk45_dense(const double *state, double t, double *y);
 
 /* Event function: *g = g(t, y); return 0, non-zero stops the search with
@@ -456,7 +528,8 @@ typedef int (*wheelset_event)(double t, const double *y, double *g, void *user);
  * written (hence not const); the integration is not affected.
  * Errors: EINVAL (NULL, non-finite t_after, state not initialised),
  * ECALLBACK (g returned non-zero or a non-finite value), EDOMAIN (the
- * interpolant overflows). */
+ * interpolant overflows).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_rk45_event(double *state, wheelset_event g, void *user,
                                      int direction, double t_after, int *found,
                                      double *t_root, double *y_root);
@@ -484,7 +557,14 @@ WHEELSET_API int wheelset_rk45_event(double *state, wheelset_event g, void *user
  * extra stages of the dense output on every step (15 calls per accepted
  * step); the driver wheelset_dop853 does not.  Dense output and events
  * behave as wheelset_rk45_dense / wheelset_rk45_event, on DOP853's 7th-order
- * interpolant. */
+ * interpolant.
+ * Error codes of wheelset_dop853, wheelset_dop853_step: WHEELSET_EINVAL,
+ *   WHEELSET_ECALLBACK, WHEELSET_ESTEP, WHEELSET_EMAXSTEPS.
+ * Error codes of wheelset_dop853_init: WHEELSET_EINVAL, WHEELSET_ECALLBACK.
+ * Error codes of wheelset_dop853_get: WHEELSET_EINVAL.
+ * Error codes of wheelset_dop853_dense: WHEELSET_EINVAL, WHEELSET_EDOMAIN.
+ * Error codes of wheelset_dop853_event: WHEELSET_EINVAL, WHEELSET_ECALLBACK,
+ *   WHEELSET_EDOMAIN. */
 WHEELSET_API size_t wheelset_dop853_work_len(size_t n);
 WHEELSET_API int wheelset_dop853(wheelset_rhs f, void *user, size_t n, double *t,
                                  double t_end, double *y, const wheelset_rk45_opts *opts,
@@ -514,7 +594,8 @@ WHEELSET_API int wheelset_dop853_event(double *state, wheelset_event g, void *us
  *       + (l/h)(atan(1/h) - atan(cos psi W/h)),   B = 1 + h^2,
  * normalised so that I(0, 0) = 1; orbits are its level sets.
  * Errors: EINVAL (NULL, non-finite, non-physical m), EDOMAIN (|psi| >= pi/2,
- * |h tan psi| >= 1). */
+ * |h tan psi| >= 1, or I would overflow).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double theta, double *I);
 
 /* Exact period T [s] of the hunting orbit through (A, 0), by quadrature of
@@ -524,14 +605,16 @@ WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double 
  * V < 0 gives the same T as |V|.  Errors: EINVAL (NULL, non-finite A,
  * non-physical m), EDOMAIN (V = 0: no motion; |A| > wheelset_max_amplitude:
  * the orbit is not closed inside the physical region; T overflows),
- * ENOCONV (the quadrature did not settle). */
+ * ENOCONV (the quadrature did not settle).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_period(const wheelset_model *m, double A, double *T);
 
 /* Kinematic wavelength lambda(A) = v T(A) [m] of the geometry, independent
  * of v (v = 0 allowed); A = 0 gives the linear (Lorant) wavelength
  * 2 pi d-hat sqrt(R-hat/(h d)).  Errors: EINVAL as
  * wheelset_model_from_geometry or for NULL/non-finite A; EDOMAIN and ENOCONV
- * as wheelset_period. */
+ * as wheelset_period (EDOMAIN also when lambda would overflow).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda);
 
 /* Largest yaw amplitude A_max [rad] whose orbit through (A, 0) is closed
@@ -539,7 +622,9 @@ WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, doubl
  * inside |h tan psi| < 1) and satisfies the apex (3.1.6) and base-circle
  * (3.1.8) conditions; its orbit touches the boundary of the physical region.
  * wheelset_period succeeds at A_max and returns EDOMAIN above it.  Depends on
- * h, k, l only.  Errors: EINVAL (NULL, non-physical m). */
+ * h, k, l only.  Errors: EINVAL (NULL, non-physical m), EDOMAIN (no positive
+ * amplitude qualifies; not seen for a physical model).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
 
 /* Equivalent conicity gamma_e [1] of the model: the rolling-radius difference
@@ -548,14 +633,16 @@ WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
  *   gamma_e = h d/((1 + h^2) d-hat - R h),  d-hat = d - r sin alpha
  * (tan alpha when r = 0 and R h/d is neglected).  Errors: EINVAL as
  * wheelset_model_from_geometry or NULL gamma_e; EDOMAIN when the denominator
- * vanishes. */
+ * vanishes or gamma_e would overflow.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_equivalent_conicity(const wheelset_geometry *g, double *gamma_e);
 
 /* Kinematic conicity gamma_kin(A) [1] = 4 pi^2 R-hat d-hat/lambda(A)^2, the
  * conicity that makes Klingel's lambda = 2 pi sqrt(R-hat d-hat/gamma) exact
  * at yaw amplitude A [rad]; R-hat = R - h d-hat, d-hat = d - r sin alpha,
  * lambda of wheelset_wavelength.  gamma_kin(0) = h d/d-hat.
- * Errors as wheelset_wavelength. */
+ * Errors as wheelset_wavelength.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_kinematic_conicity(const wheelset_geometry *g, double A, double *gamma_kin);
 
 #ifdef __cplusplus

@@ -52,9 +52,10 @@ check-hidden-state: $(LIB_OBJ)
 	@CC="$(CC)" sh tests/reliability/hidden-state.sh "$(CFLAGS_EXTRA)" $(LIB_OBJ)
 
 # ------------------------------------------------------------ corpus replay
-$(REL)/replay/%: fuzz/fuzz_%.c fuzz/replay.c fuzz/fuzz_common.h $(STATIC) include/wheelset.h
+$(REL)/replay/%: fuzz/fuzz_%.c fuzz/replay.c fuzz/fuzz_common.h $(STATIC) include/wheelset.h \
+                 tests/doc_codes.h $(BUILD)/tests/documented_codes.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(TEST_CFLAGS) $< fuzz/replay.c $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
+	$(CC) $(CPPFLAGS) -Itests -I$(BUILD)/tests $(TEST_CFLAGS) $< fuzz/replay.c $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
 
 fuzz-replay-bins: $(REPLAY_BIN)
 
@@ -94,9 +95,10 @@ tsan:
 # ---------------------------------------------------------------- libFuzzer
 # Built by a sub-make with CC=$(FUZZ_CC) BUILD=$(REL)/fuzz, where
 # $(REL)/fuzzbin/NAME is fuzz/fuzz_NAME.c linked with -fsanitize=fuzzer.
-$(REL)/fuzzbin/%: fuzz/fuzz_%.c fuzz/fuzz_common.h $(STATIC) include/wheelset.h
+$(REL)/fuzzbin/%: fuzz/fuzz_%.c fuzz/fuzz_common.h $(STATIC) include/wheelset.h \
+                  tests/doc_codes.h $(BUILD)/tests/documented_codes.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(TEST_CFLAGS) -fsanitize=fuzzer $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
+	$(CC) $(CPPFLAGS) -Itests -I$(BUILD)/tests $(TEST_CFLAGS) -fsanitize=fuzzer $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
 
 fuzz-bins: $(FUZZ_BIN)
 

@@ -43,14 +43,59 @@ static int is_flag(double x)
     return x == 0.0 || x == 1.0;
 }
 
+/* The check word of a header: a 53-bit hash of the bit patterns of its
+ * words 0 .. H_CHECK - 1 (magic, n, times, steps, tolerances, limits,
+ * counters, flags).  Word i is offset by (i + 1) times the golden ratio and
+ * mixed by the bijective splitmix64 finaliser, so that a change of any one
+ * word always changes the 64-bit sum of the mixed words, and the change of
+ * several words (e.g. sign flips, which a linear sum would let cancel) does
+ * so but with probability 2^-64; the finaliser of the sum then gives the
+ * top 53 bits, stored as the exact double of an integer below 2^53.  The 19
+ * mixes are independent of each other (about 20 ns).  Not a defence against
+ * a caller who recomputes it (the layout is private), only against damage. */
+static uint64_t bits(double x)
+{
+    union { double d; uint64_t u; } v;
+    v.d = x;
+    return v.u;
+}
+
+static uint64_t mix64(uint64_t x)
+{
+    x ^= x >> 31;
+    x *= UINT64_C(0xBF58476D1CE4E5B9);
+    x ^= x >> 27;
+    x *= UINT64_C(0x94D049BB133111EB);
+    x ^= x >> 31;
+    return x;
+}
+
+static double check_word(const double *s)
+{
+    uint64_t sum = 0;
+    unsigned i;
+    for (i = 0; i < (unsigned)H_CHECK; i++)
+        sum += mix64(bits(s[i]) + (uint64_t)(i + 1u) * UINT64_C(0x9E3779B97F4A7C15));
+    return (double)(mix64(sum) >> 11);
+}
+
+/* Writes the check word: after every change of the header. */
+static void seal(double *s)
+{
+    s[H_CHECK] = check_word(s);
+}
+
 /* n of a state written by ws_ode_init for method m, or 0 when s is not
- * such a state: the magic number is not m's, or a header field is outside
- * its range (ode.h), e.g. caller memory overwritten.  Once per public call. */
+ * such a state: the magic number is not m's, the check word does not match
+ * (bit for bit) the header, or a header field is outside its range (ode.h),
+ * e.g. caller memory overwritten.  Once per public call. */
 static size_t state_n(const ws_ode_method *m, const double *s)
 {
     double dn;
     if (!s || s[H_MAGIC] != m->magic)
         return 0; /* nothing else is read: s may be shorter than a header */
+    if (bits(check_word(s)) != bits(s[H_CHECK]))
+        return 0;
     dn = s[H_N];
     if (!(dn >= 1.0 && dn <= N_MAX_EXACT) || dn != floor(dn))
         return 0;
@@ -69,8 +114,7 @@ static size_t state_n(const ws_ode_method *m, const double *s)
         return 0;
     if (!(s[H_ERROLD] >= WS_ODE_ERR_OLD_MIN2 && s[H_ERROLD] <= 1.0))
         return 0;
-    if (!is_flag(s[H_REJECTED]) || !is_flag(s[H_DENSE]) || !is_flag(s[H_HAVESTEP])
-        || s[H_SPARE] != 0.0)
+    if (!is_flag(s[H_REJECTED]) || !is_flag(s[H_DENSE]) || !is_flag(s[H_HAVESTEP]))
         return 0;
     return (size_t)dn;
 }
@@ -82,6 +126,13 @@ static size_t count_size(double x)
 }
 
 #define FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
+
+/* A non-NULL stats must cover its first field (nfev): a size left 0 is a
+ * mistake, not a request for nothing. */
+static int stats_ok(const wheelset_rk45_stats *st)
+{
+    return !st || FITS(st, wheelset_rk45_stats, nfev);
+}
 
 static void write_stats(const double *s, wheelset_rk45_stats *st)
 {
@@ -104,8 +155,10 @@ typedef struct ode_cfg {
 } ode_cfg;
 
 /* The options with their defaults; h_max = HUGE_VAL encodes "none" (an
- * h_max of 0).  EINVAL for a tolerance <= 0 or non-finite, an h_init, h_min
- * or h_max < 0 or non-finite (also +Inf), or h_min > h_max > 0. */
+ * h_max of 0).  EINVAL for a size that does not cover rtol (e.g. left 0,
+ * which would silently drop every option), a tolerance <= 0 or non-finite,
+ * an h_init, h_min or h_max < 0 or non-finite (also +Inf), or
+ * h_min > h_max > 0. */
 static int read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
 {
     double h_max = 0.0;
@@ -117,8 +170,9 @@ static int read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
     c->max_steps = DEFAULT_MAX_STEPS;
     if (!o)
         return WHEELSET_OK;
-    if (FITS(o, wheelset_rk45_opts, rtol))
-        c->rtol = o->rtol;
+    if (!FITS(o, wheelset_rk45_opts, rtol))
+        return WHEELSET_EINVAL;
+    c->rtol = o->rtol;
     if (FITS(o, wheelset_rk45_opts, atol))
         c->atol = o->atol;
     if (FITS(o, wheelset_rk45_opts, h_init))
@@ -152,7 +206,7 @@ static double initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, s
     double *y1 = ws_ode_vec(s, n, m->v_ys), *f1 = ws_ode_vec(s, n, WS_ODE_V_F1);
     const double t0 = s[H_T], t_end = s[H_TEND], rtol = s[H_RTOL], atol = s[H_ATOL];
     const double dir = t_end > t0 ? 1.0 : -1.0;
-    const double hmax = fmin(s[H_HMAX], fabs(t_end - t0));
+    const double hmax = fmin(s[H_HMAX], ws_ode_absdiff(t_end, t0));
     const double dn = (double)n;
     double dnf = 0.0, dny = 0.0, der2 = 0.0, der12, h, h1;
     size_t i;
@@ -188,7 +242,10 @@ static double initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, s
         double d = (f1[i] - f0[i]) / sk;
         der2 += d * d;
     }
-    der2 = sqrt(der2 / dn) / h;
+    der2 = sqrt(der2 / dn);
+    if (h < 1.0 && der2 > DBL_MAX * h)
+        return dir * h; /* a tiny span: der2/h would overflow */
+    der2 /= h;
     der12 = fmax(der2, sqrt(dnf));
     if (!ws_finite(der12))
         return dir * h;
@@ -212,8 +269,8 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     size_t i;
     int rc;
 
-    if (!f || !y0 || !s || n == 0 || ws_ode_work_len(m, n) == 0 || !ws_finite(t0)
-        || !ws_finite(t_end))
+    if (!f || !y0 || !s || n == 0 || ws_ode_work_len(m, n) == 0 || !ws_rhs_len_ok(f, n)
+        || !ws_finite(t0) || !ws_finite(t_end))
         return WHEELSET_EINVAL;
     for (i = 0; i < n; i++)
         if (!ws_finite(y0[i]))
@@ -240,7 +297,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     s[H_REJECTED] = 0.0;
     s[H_DENSE] = dense ? 1.0 : 0.0;
     s[H_HAVESTEP] = 0.0;
-    s[H_SPARE] = 0.0;
+    s[H_CHECK] = 0.0;
     y = ws_ode_vec(s, n, WS_ODE_V_Y);
     f0 = ws_ode_vec(s, n, WS_ODE_V_F0);
     for (i = 0; i < n; i++)
@@ -254,7 +311,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
             if (!ws_finite(f0[i]))
                 return WHEELSET_ECALLBACK;
         if (c.h_init > 0.0) {
-            h = fmin(fmin(c.h_init, c.h_max), fabs(t_end - t0));
+            h = fmin(fmin(c.h_init, c.h_max), ws_ode_absdiff(t_end, t0));
             h = t_end > t0 ? h : -h;
         } else {
             h = initial_step(m, f, user, n, s, &rc);
@@ -269,6 +326,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
             f0[i] = 0.0;
     }
     s[H_MAGIC] = m->magic;
+    seal(s);
     return WHEELSET_OK;
 }
 
@@ -299,7 +357,7 @@ int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
 {
     int rc;
 
-    if (!t || !y || !work)
+    if (!t || !y || !work || !stats_ok(stats))
         return WHEELSET_EINVAL;
     rc = start(m, f, user, n, *t, y, t_end, opts, work, 0);
     if (rc == WHEELSET_EINVAL)
@@ -324,9 +382,19 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
 {
     size_t n = state_n(m, state);
     int rc;
-    if (n == 0 || !f)
+    if (n == 0 || !f || !ws_rhs_len_ok(f, n))
         return WHEELSET_EINVAL;
+    {
+        /* y and f(t, y) as the library stores them: finite, else damaged */
+        const double *yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
+        const double *fv = ws_ode_cvec(state, n, WS_ODE_V_F0);
+        size_t i;
+        for (i = 0; i < n; i++)
+            if (!ws_finite(yv[i]) || !ws_finite(fv[i]))
+                return WHEELSET_EINVAL;
+    }
     rc = m->fn_step(f, user, n, state);
+    seal(state); /* the step changed the header, also on failure */
     if (rc != WHEELSET_OK)
         return rc;
     if (t)
@@ -339,9 +407,14 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
 int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y,
                wheelset_rk45_stats *stats)
 {
-    size_t n = state_n(m, state);
-    if (n == 0)
+    size_t n = state_n(m, state), i;
+    const double *yv;
+    if (n == 0 || !stats_ok(stats))
         return WHEELSET_EINVAL;
+    yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
+    for (i = 0; i < n; i++)
+        if (!ws_finite(yv[i]))
+            return WHEELSET_EINVAL; /* the library never stores such a y: damaged */
     if (t)
         *t = state[H_T];
     if (y)
@@ -382,8 +455,16 @@ int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *
     size_t n = state_n(m, state), i;
     if (n == 0 || !y || !ws_finite(t) || !in_last_step(state, t))
         return WHEELSET_EINVAL;
-    /* first pass: check, so that y stays untouched on failure */
-    if (t != state[H_T] && t != state[H_TPREV]) {
+    /* first pass: check, so that y stays untouched on failure (the end
+     * points too: vectors of a damaged state may hold anything) */
+    if (t == state[H_T] || state[H_HAVESTEP] == 0.0 || t == state[H_TPREV]) {
+        const double *src = ws_ode_cvec(state, n,
+                                        t == state[H_T] || state[H_HAVESTEP] == 0.0 ? WS_ODE_V_Y
+                                                                                    : m->v_r1);
+        for (i = 0; i < n; i++)
+            if (!ws_finite(src[i]))
+                return WHEELSET_EDOMAIN;
+    } else {
         const double th = (t - state[H_TPREV]) / (state[H_T] - state[H_TPREV]);
         for (i = 0; i < n; i++)
             if (!ws_finite(m->fn_dense(state, n, i, th)))

@@ -40,7 +40,8 @@ enum {
     H_REJECTED, /* 1 right after a rejection (no growth), else 0 */
     H_DENSE,    /* 1 for a stepping state (dense output kept), 0 for the driver */
     H_HAVESTEP, /* 1 once a step was accepted, else 0 */
-    H_SPARE,    /* reserved: 0 */
+    H_CHECK,    /* check word over the 19 words above (ws_ode_check_word): an
+                 * integer in [0, 2^53), rewritten after every change */
     WS_ODE_HDR  /* 20 doubles */
 };
 
@@ -49,6 +50,41 @@ enum {
 #define WS_ODE_V_F1 2u /* a stage derivative; scratch of the starting step */
 
 #define WS_ODE_ERR_OLD_MIN2 1e-8 /* (1e-4)^2, as DOPRI5: the initial H_ERROLD */
+
+/* The resolution of t: a step shorter than this (8 to 16 ulp of t) is taken
+ * only as the last one, landing on t_end; any other trial is raised to it
+ * (never above h_max), and a trial rejected at it is WHEELSET_ESTEP. */
+static inline double ws_ode_resolution(double t)
+{
+    return 8.0 * DBL_EPSILON * fabs(t);
+}
+
+/* |b - a| without overflow (no FE_OVERFLOW either): HUGE_VAL when the
+ * difference exceeds DBL_MAX (t from -1e308 to 1e308), else fabs(b - a).
+ * For large b - a, (b/2 - a/2) rounds to exactly half of b - a. */
+static inline double ws_ode_absdiff(double b, double a)
+{
+    if (fabs(0.5 * b - 0.5 * a) > 0.5 * DBL_MAX)
+        return HUGE_VAL;
+    return fabs(b - a);
+}
+
+/* The built-in right-hand sides need y and dydt of a fixed length: 0 when f
+ * is one of them and n is not its length, else 1.  The addresses compared
+ * are the library's own references to its exported functions, which the
+ * dynamic linker resolves to the same canonical address as the caller's
+ * (also a PLT stub of a non-PIE executable); tests/integrators/ checks a
+ * static, a PIE and a non-PIE consumer of the shared library. */
+static inline int ws_rhs_len_ok(wheelset_rhs f, size_t n)
+{
+    if (f == wheelset_rhs_X || f == wheelset_rhs_Z)
+        return n == 2;
+    if (f == wheelset_rhs_XT)
+        return n == 3;
+    if (f == wheelset_rhs_Y)
+        return n == 4;
+    return 1;
+}
 
 /* One step of a method: WHEELSET_OK (one step accepted, or t == t_end),
  * ECALLBACK, ESTEP or EMAXSTEPS; the state keeps the last accepted point on
@@ -114,14 +150,18 @@ static inline int ws_ode_begin(const double *s, ws_ode_try *tr)
     return 1;
 }
 
-/* The next trial: tr->h (signed, its size clamped to [h_min, h_max]),
- * tr->ah = |tr->h| and tr->t_new, landing on t_end when the step would end
- * within 1% of it (then t_new = t_end exactly).  WHEELSET_EMAXSTEPS after
- * max_steps attempts, WHEELSET_ESTEP when the step is below the resolution
- * of t, else WHEELSET_OK. */
+/* The next trial: tr->h (signed, its size clamped to [h_min, h_max] and
+ * raised to the resolution of t, never above h_max), tr->ah = |tr->h| and
+ * tr->t_new, landing on t_end when the step would end within 1% of it (then
+ * t_new = t_end exactly, whatever the size of the step: a span of a few ulp
+ * is one step).  t_end - t may overflow (a span wider than DBL_MAX): then
+ * the step is not the last one.  WHEELSET_EMAXSTEPS after max_steps
+ * attempts, WHEELSET_ESTEP when a step that is not the last one would be
+ * below the resolution of t (h_max below it), else WHEELSET_OK. */
 static inline int ws_ode_trial(const double *s, ws_ode_try *tr)
 {
     const double t = tr->t, dir = tr->dir, t_end = s[H_TEND];
+    const double arem = ws_ode_absdiff(t_end, t), res = ws_ode_resolution(t);
     double a, h;
     int last = 0;
     if (s[H_NACC] + s[H_NREJ] >= s[H_MAXSTEPS])
@@ -131,28 +171,33 @@ static inline int ws_ode_trial(const double *s, ws_ode_try *tr)
         a = s[H_HMAX];
     if (a < s[H_HMIN])
         a = s[H_HMIN];
+    if (!(a >= res))
+        a = res < s[H_HMAX] ? res : s[H_HMAX];
     h = dir * a;
     /* land on t_end; stretch by up to 1% instead of leaving a sliver */
-    if (dir * (t + 1.01 * h - t_end) >= 0.0) {
+    if (arem <= DBL_MAX && (a > DBL_MAX / 1.01 || 1.01 * a >= arem)) {
         h = t_end - t;
-        a = fabs(h);
+        a = arem;
         last = 1;
     }
     tr->h = h;
-    if (!(a > 8.0 * DBL_EPSILON * fabs(t)) || a == 0.0)
+    if (a == 0.0 || (!last && !(a >= res)))
         return WHEELSET_ESTEP;
     tr->ah = a;
     tr->t_new = last ? t_end : t + h;
     return WHEELSET_OK;
 }
 
-/* h / fac with fac clamped to [lo, hi]: the controller's new step. */
+/* h / fac with fac clamped to [lo, hi]: the controller's new step, at most
+ * DBL_MAX in size (no overflow). */
 static inline double ws_ode_resize(double h, double fac, double lo, double hi)
 {
     if (fac < lo)
         fac = lo;
     if (fac > hi)
         fac = hi;
+    if (fac < 1.0 && fabs(h) > DBL_MAX * fac)
+        return h > 0.0 ? DBL_MAX : -DBL_MAX;
     return h / fac;
 }
 
@@ -168,6 +213,8 @@ static inline void ws_ode_accept(double *s, size_t n, const ws_ode_try *tr, unsi
     size_t i;
     if (tr->rejected && ah_new > tr->ah)
         ah_new = tr->ah;
+    if (!(ah_new <= DBL_MAX))
+        ah_new = DBL_MAX; /* growth from a step near DBL_MAX: keep it finite */
     for (i = 0; i < n; i++) {
         y[i] = yn[i];
         f0[i] = fn[i];
@@ -183,7 +230,8 @@ static inline void ws_ode_accept(double *s, size_t n, const ws_ode_try *tr, unsi
 
 /* Rejects the trial tr.  fac > 0: an error estimate above 1 asks for
  * h / min(fac, fac_hi); fac <= 0: f returned > 0 or a value was not
- * finite, h * shrink.  WHEELSET_ESTEP when the trial was at h_min or after
+ * finite, h * shrink.  WHEELSET_ESTEP when the trial was at h_min or at
+ * the resolution of t (or shorter: a last step of a few ulp), or after
  * max_consec rejections in a row, else WHEELSET_OK with tr->h the next
  * trial. */
 static inline int ws_ode_reject(double *s, ws_ode_try *tr, double fac, double fac_hi,
@@ -197,7 +245,7 @@ static inline int ws_ode_reject(double *s, ws_ode_try *tr, double fac, double fa
     s[H_NREJ] += 1.0;
     s[H_REJECTED] = 1.0;
     s[H_H] = tr->h;
-    if (tr->ah <= s[H_HMIN])
+    if (tr->ah <= s[H_HMIN] || tr->ah <= ws_ode_resolution(tr->t))
         return WHEELSET_ESTEP;
     if (++tr->consec >= max_consec)
         return WHEELSET_ESTEP;

@@ -10,7 +10,9 @@
  * [2n, 3n) stage derivative, [3n, 4n) the running state of wheelset_rk4.
  */
 #include "internal.h"
+#include "ode.h"
 
+#include <float.h>
 #include <stdint.h>
 
 /* Largest n whose workspace length 4 n fits in a size_t. */
@@ -29,14 +31,18 @@ static int rk4_rhs_code(int rc)
 }
 
 /* One step from (t, y) of size dt; the last stage is evaluated at t_end
- * (t + dt, or the exact end point of wheelset_rk4).  The new state goes to
- * ynew (may alias y: y is read only before ynew is written) and only when it
- * is finite.  work holds 3 n doubles. */
-static int rk4_core(wheelset_rhs f, void *user, size_t n, double t, double dt, double t_end,
-                    const double *y, double *ynew, double *work)
+ * (t + dt, or the exact end point of wheelset_rk4).  half = dt/2; dt may be
+ * infinite when only half is representable (a span wider than DBL_MAX).
+ * The new state goes to ynew (may alias y: y is read only before ynew is
+ * written) and only when it is finite.  work holds 3 n doubles. */
+static int rk4_core(wheelset_rhs f, void *user, size_t n, double t, double dt, double half,
+                    double t_end, const double *y, double *ynew, double *work)
 {
     double *acc = work, *ys = work + n, *k = work + 2 * n;
-    const double half = 0.5 * dt, sixth = dt / 6.0, tm = t + half;
+    const int wide = !ws_finite(dt);
+    const double sixth = wide ? half / 3.0 : dt / 6.0, tm = t + half;
+    /* a subnormal dt: dt/6 would lose the increment; form dt (sum/6) */
+    const int tiny = !wide && fabs(dt) < 8.0 * DBL_MIN;
     size_t i;
     int rc;
 
@@ -59,13 +65,13 @@ static int rk4_core(wheelset_rhs f, void *user, size_t n, double t, double dt, d
         return rk4_rhs_code(rc);
     for (i = 0; i < n; i++) {
         acc[i] += 2.0 * k[i];
-        ys[i] = y[i] + dt * k[i];
+        ys[i] = y[i] + (wide ? 2.0 * (half * k[i]) : dt * k[i]);
     }
     rc = f(t_end, ys, k, user);
     if (rc != 0)
         return rk4_rhs_code(rc);
     for (i = 0; i < n; i++) {
-        ys[i] = y[i] + sixth * (acc[i] + k[i]);
+        ys[i] = y[i] + (tiny ? dt * ((acc[i] + k[i]) / 6.0) : sixth * (acc[i] + k[i]));
         if (!ws_finite(ys[i]))
             return WHEELSET_EDOMAIN;
     }
@@ -77,7 +83,7 @@ static int rk4_core(wheelset_rhs f, void *user, size_t n, double t, double dt, d
 static int rk4_args_ok(wheelset_rhs f, size_t n, const double *y, const double *work)
 {
     size_t i;
-    if (!f || !y || !work || n == 0 || n > RK4_N_MAX)
+    if (!f || !y || !work || n == 0 || n > RK4_N_MAX || !ws_rhs_len_ok(f, n))
         return 0;
     for (i = 0; i < n; i++)
         if (!ws_finite(y[i]))
@@ -94,30 +100,43 @@ int wheelset_rk4_step(wheelset_rhs f, void *user, size_t n, double t, double dt,
     t_end = t + dt;
     if (!ws_finite(t_end))
         return WHEELSET_EINVAL;
-    return rk4_core(f, user, n, t, dt, t_end, y, y, work);
+    return rk4_core(f, user, n, t, dt, 0.5 * dt, t_end, y, y, work);
 }
 
 int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1, size_t nsteps,
                  double *y, double *work)
 {
-    double dt, *cur;
+    double dt, half, *cur;
     size_t i;
-    int rc;
+    int rc, wide;
 
     if (!rk4_args_ok(f, n, y, work) || nsteps == 0 || !ws_finite(t0) || !ws_finite(t1))
         return WHEELSET_EINVAL;
-    dt = (t1 - t0) / (double)nsteps;
-    if (!ws_finite(dt))
-        return WHEELSET_EINVAL; /* t1 - t0 overflows */
     if (t0 == t1)
         return WHEELSET_OK;
+    wide = !(ws_ode_absdiff(t1, t0) <= DBL_MAX);
+    if (!wide) {
+        dt = (t1 - t0) / (double)nsteps;
+        half = 0.5 * dt;
+    } else {
+        /* t1 - t0 overflows (a span wider than DBL_MAX): the half step is
+         * representable, and so is the step itself unless nsteps == 1 */
+        half = (0.5 * t1 - 0.5 * t0) / (double)nsteps;
+        dt = fabs(half) <= 0.5 * DBL_MAX ? 2.0 * half : HUGE_VAL;
+    }
     cur = work + 3 * n;
     for (i = 0; i < n; i++)
         cur[i] = y[i];
     for (i = 0; i < nsteps; i++) {
-        double ta = t0 + (double)i * dt;
-        double tb = (i + 1 == nsteps) ? t1 : t0 + (double)(i + 1) * dt;
-        rc = rk4_core(f, user, n, ta, dt, tb, cur, cur, work);
+        double ta, tb;
+        if (!wide) {
+            ta = t0 + (double)i * dt;
+            tb = (i + 1 == nsteps) ? t1 : t0 + (double)(i + 1) * dt;
+        } else {
+            ta = (t0 + (double)i * half) + (double)i * half;
+            tb = (i + 1 == nsteps) ? t1 : (t0 + (double)(i + 1) * half) + (double)(i + 1) * half;
+        }
+        rc = rk4_core(f, user, n, ta, dt, half, tb, cur, cur, work);
         if (rc != WHEELSET_OK)
             return rc;
     }

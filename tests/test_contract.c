@@ -16,6 +16,13 @@
 
 #include "wheelset.h"
 
+/* Every code a direct call below returns must be one the header's "Error
+ * codes:" line lists for that function (tests/doc_codes.h), else the test
+ * fails. */
+#define WS_DOC_FAIL() fail()
+#define WS_DOC_WRAP
+#include "doc_codes.h"
+
 enum subject { ON_MODEL, ON_GEOMETRY, ON_CUBIC };
 
 /* A uniform view of a public function: obj is the model, geometry or cubic

@@ -21,6 +21,13 @@
 
 #include "wheelset.h"
 
+/* Every code a direct call below returns must be one the header's "Error
+ * codes:" line lists for that function (tests/doc_codes.h), else the test
+ * fails. */
+#define WS_DOC_FAIL() fail()
+#define WS_DOC_WRAP
+#include "doc_codes.h"
+
 enum subject { ON_MODEL, ON_GEOMETRY };
 
 typedef int (*call_fn)(const void *obj, const double *a, double *out);
@@ -52,8 +59,7 @@ static const entry table[] = {
     { "wheelset_invariant", ON_MODEL, 2, 1, 0, E_STATE, c_invariant },
     { "wheelset_period", ON_MODEL, 1, 0, 1, E_PERIOD, c_period },
     { "wheelset_wavelength", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_wavelength },
-    /* the header documents EINVAL only */
-    { "wheelset_max_amplitude", ON_MODEL, 0, 0, 0, BIT(WHEELSET_EINVAL), c_max_amplitude },
+    { "wheelset_max_amplitude", ON_MODEL, 0, 0, 0, E_STATE, c_max_amplitude },
     { "wheelset_equivalent_conicity", ON_GEOMETRY, 0, 0, 0, E_STATE, c_eq_conicity },
     { "wheelset_kinematic_conicity", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_kin_conicity },
 };

@@ -19,6 +19,13 @@
 
 #include "wheelset.h"
 
+/* Every code a direct call below returns must be one the header's "Error
+ * codes:" line lists for that function (tests/doc_codes.h), else the test
+ * fails. */
+#define WS_DOC_FAIL() fail()
+#define WS_DOC_WRAP
+#include "doc_codes.h"
+
 #define SENT 0xA5
 #define SUB 4.9406564584124654e-324
 
@@ -113,10 +120,12 @@ static void test_rk4_bad_arguments(void **state)
         assert_true(z[0] == 0.1 && (isnan(bad_t[i]) ? isnan(z[1]) : z[1] == bad_t[i]));
     }
     {
-        /* t + dt and t1 - t0 overflow */
+        /* t + dt overflows: EINVAL; t1 - t0 overflows: a valid span since
+         * issue 11 item 7 (10 steps of 3.6e307: the orbit leaves the
+         * domain, f returns +1: ECALLBACK), y untouched */
         double z[2] = { 0.1, 0.0 };
         assert_int_equal(wheelset_rk4_step(wheelset_rhs_X, UM, 2, DBL_MAX, DBL_MAX, z, work), WHEELSET_EINVAL);
-        assert_int_equal(wheelset_rk4(wheelset_rhs_X, UM, 2, -DBL_MAX, DBL_MAX, 10, z, work), WHEELSET_EINVAL);
+        assert_int_equal(wheelset_rk4(wheelset_rhs_X, UM, 2, -DBL_MAX, DBL_MAX, 10, z, work), WHEELSET_ECALLBACK);
         assert_true(z[0] == 0.1 && z[1] == 0.0);
     }
 }
@@ -186,12 +195,17 @@ typedef struct method {
                  int *found, double *t_root, double *y_root);
 } method;
 
-static const method rk45 = { "wheelset_rk45", wheelset_rk45_work_len, wheelset_rk45,
-                             wheelset_rk45_init, wheelset_rk45_step, wheelset_rk45_get,
-                             wheelset_rk45_dense, wheelset_rk45_event };
-static const method dop853 = { "wheelset_dop853", wheelset_dop853_work_len, wheelset_dop853,
-                               wheelset_dop853_init, wheelset_dop853_step, wheelset_dop853_get,
-                               wheelset_dop853_dense, wheelset_dop853_event };
+/* The tables call the library through checked wrappers (tests/doc_codes.h),
+ * so that every code a method returns is checked against its list too. */
+WS_DOC_CHECKED_METHOD(rk45)
+WS_DOC_CHECKED_METHOD(dop853)
+static const method rk45 = { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45,
+                             ws_doc_chk_rk45_init, ws_doc_chk_rk45_step, ws_doc_chk_rk45_get,
+                             ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event };
+static const method dop853 = { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853,
+                               ws_doc_chk_dop853_init, ws_doc_chk_dop853_step,
+                               ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
+                               ws_doc_chk_dop853_event };
 static const method *MT = &rk45;
 #define SET_METHOD(state) (MT = (const method *)*(state))
 

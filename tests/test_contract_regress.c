@@ -23,6 +23,13 @@
 
 #include "wheelset.h"
 
+/* Every code a direct call below returns must be one the header's "Error
+ * codes:" line lists for that function (tests/doc_codes.h), else the test
+ * fails. */
+#define WS_DOC_FAIL() fail()
+#define WS_DOC_WRAP
+#include "doc_codes.h"
+
 /* ids of the findings not fixed yet ("" when none) */
 static const char *const OPEN[] = { "" };
 

@@ -26,6 +26,11 @@
 #include <string.h>
 
 #include "wheelset.h"
+/* every code a call of reliability/calls.h returns must be one the header
+ * documents for that function (tests/doc_codes.h) */
+#define WS_DOC_FAIL() fail()
+#define WS_DOC_WRAP
+#include "doc_codes.h"
 #include "reliability/calls.h"
 
 #define TRAPS (FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW)

@@ -593,7 +593,7 @@ static void test_canaries(void **state)
 
 /* Statistics and options honour size: a stats struct cut before h_last keeps
  * its h_last; opts cut after rtol uses the default atol (1e-6) and gives the
- * same result as the full struct with atol = 1e-6; size 0 means defaults. */
+ * same result as the full struct with atol = 1e-6; size 0 is EINVAL. */
 static void test_struct_sizes(void **state)
 {
     double work[WORK], y1[1] = { 1.0 }, y2[1] = { 1.0 }, y3[1] = { 1.0 }, t1 = 0, t2 = 0, t3 = 0;
@@ -613,11 +613,11 @@ static void test_struct_sizes(void **state)
     assert_int_equal(wheelset_rk45(rhs, &c, 1, &t2, 1.0, y2, &full, work, NULL), WHEELSET_OK);
     assert_true(y1[0] == y2[0]);
     assert_true(s.h_last == -7.0 && s.naccept > 0);
-    assert_int_equal(wheelset_rk45(rhs, &c, 1, &t3, 1.0, y3, &zero, work, NULL), WHEELSET_OK);
-    y2[0] = 1.0;
-    t2 = 0.0;
-    assert_int_equal(wheelset_rk45(rhs, &c, 1, &t2, 1.0, y2, NULL, work, NULL), WHEELSET_OK);
-    assert_true(y3[0] == y2[0]);
+    /* size 0 (issue 11 item 9): EINVAL, nothing written, f not called */
+    c.calls = 0;
+    assert_int_equal(wheelset_rk45(rhs, &c, 1, &t3, 1.0, y3, &zero, work, NULL), WHEELSET_EINVAL);
+    assert_true(t3 == 0.0 && y3[0] == 1.0);
+    assert_int_equal(c.calls, 0);
 }
 
 /* The stepping interface and the driver take the same steps (bitwise). */

@@ -44,9 +44,10 @@ elif sh tests/ensure-cmocka.sh "$CC" >/dev/null 2>&1; then
         "$CC" -std=c99 -O2 -g -ffp-contract=off -Iinclude -Itests -c "$o" -o "$work/oracle_$(basename "$o" .c).o"
     done
     np=0
+    sh scripts/documented-codes.sh --header include/wheelset.h > "$work/documented_codes.h" || exit 1
     for t in tests/test_*.c; do
         b=$(basename "$t" .c)
-        "$CC" -std=c99 -O2 -g -ffp-contract=off -I"$dir" -Itests "$t" "$work"/oracle_*.o "$work/wheelset.o" \
+        "$CC" -std=c99 -O2 -g -ffp-contract=off -I"$dir" -Itests -I"$work" "$t" "$work"/oracle_*.o "$work/wheelset.o" \
             -lcmocka -lm -pthread -o "$work/$b"
         "$work/$b" > "$work/$b.log" 2>&1 || { cat "$work/$b.log"; echo "check-amalgamation: FAILED: $b on the amalgamation" >&2; exit 1; }
         np=$((np + 1))

@@ -2,7 +2,9 @@
 # gates.sh - the packaging gates fail when they should: each check is run on
 # a deliberately broken copy of its input and must reject it.
 #   check-symbols: a map without one function, a header with one more;
-#   check-man: a function without a page, a prototype that differs;
+#   check-man: a function without a page, a prototype that differs, codes
+#   that differ from the header's; documented-codes.sh: a function without
+#   an Error codes line;
 #   check-changelog: a release section without an ABI: line;
 #   check-abi (when abidiff is installed): a frozen struct that grew.
 # Env: CC, BUILD, NM, READELF, ABIDIFF.
@@ -37,6 +39,19 @@ cp man/man3/*.3 "$tmp/man/"
 sed 's/^\.Fn wheelset_saddles "const wheelset_model \*m"/.Fn wheelset_saddles "wheelset_model *m"/' man/man3/wheelset_saddles.3 > "$tmp/man/wheelset_saddles.3"
 must_fail "a SYNOPSIS that differs from the header" sh scripts/check-man.sh include/wheelset.h "$tmp"/man/*.3
 
+# the documented return codes (scripts/documented-codes.sh, check-man)
+awk '{ lines[NR] = $0 } END {
+        for (i = 1; i <= NR; i++)
+            print (i < NR && lines[i + 1] ~ /^WHEELSET_API int wheelset_saddles\(/ && lines[i] ~ /Error codes:/) ? " */" : lines[i] }' \
+    include/wheelset.h > "$tmp/nocodes.h"
+grep -q 'wheelset_saddles' "$tmp/nocodes.h"
+if cmp -s include/wheelset.h "$tmp/nocodes.h"; then echo "check-gates: FAILED: no Error codes line removed" >&2; exit 1; fi
+must_fail "a function without an Error codes line" sh scripts/documented-codes.sh --list "$tmp/nocodes.h"
+cp man/man3/*.3 "$tmp/man/"
+sed '/^\.It Fn wheelset_saddles$/{n;s/^\.Er .*/.Er WHEELSET_EINVAL , WHEELSET_EDOMAIN/;}' man/man3/wheelset_saddles.3 > "$tmp/man/wheelset_saddles.3"
+if cmp -s man/man3/wheelset_saddles.3 "$tmp/man/wheelset_saddles.3"; then echo "check-gates: FAILED: codes list not changed" >&2; exit 1; fi
+must_fail "a page whose codes differ from the header's" sh scripts/check-man.sh include/wheelset.h "$tmp"/man/*.3
+
 printf '# Changelog\n\n## [1.1.0]\n\n### Added\n- something\n' > "$tmp/CHANGELOG.md"
 must_fail "a release without an ABI: line" sh scripts/check-changelog.sh "$tmp/CHANGELOG.md"
 
@@ -52,4 +67,4 @@ if command -v "$ABIDIFF" >/dev/null 2>&1; then
         --suppressions abi/libwheelset.abignore abi/libwheelset.abi "$tmp/libwheelset.so"
     abi="and check-abi rejects a grown wheelset_model"
 fi
-echo "check-gates: $n broken inputs rejected: check-symbols (map, header), check-man (page, prototype), check-changelog, $abi"
+echo "check-gates: $n broken inputs rejected: check-symbols (map, header), check-man (page, prototype, codes), documented-codes.sh, check-changelog, $abi"

@@ -24,16 +24,20 @@ for f in tests/test_contract_*.c; do
     case " $REL_TESTS " in *" $f "*) ;; *) [ "$f" = tests/test_contract.c ] || REL_TESTS="$REL_TESTS $f" ;; esac
 done
 fail=0
+# the generated table of documented codes that tests/doc_codes.h includes
+gen=$(mktemp -d "${TMPDIR:-/tmp}/wheelset-lint.XXXXXX") || exit 1
+trap 'rm -rf "$gen"' EXIT INT TERM
+sh scripts/documented-codes.sh --header include/wheelset.h > "$gen/documented_codes.h" || exit 1
 echo "== cppcheck $(cppcheck --version | sed 's/Cppcheck //')"
 cppcheck --std=c99 --enable=warning,style,performance,portability --suppressions-list=.cppcheck \
-    --inline-suppr --error-exitcode=1 -q -Iinclude -Isrc -Itests src/ fuzz/ $REL_TESTS || fail=1
+    --inline-suppr --error-exitcode=1 -q -Iinclude -Isrc -Itests -I"$gen" src/ fuzz/ $REL_TESTS || fail=1
 echo "== clang-tidy (.clang-tidy): src/"
 out=$(clang-tidy --quiet src/*.c -- -std=c99 -Iinclude -Isrc 2>&1)
 printf '%s\n' "$out" | grep -v '^[0-9]* warnings\? generated'
 printf '%s\n' "$out" | grep -q 'error:' && fail=1
 echo "== clang-tidy (.clang-tidy): fuzz/ and the reliability tests"
 MEMCMP='-bugprone-suspicious-memory-comparison,-cert-exp42-c,-cert-flp37-c'
-out=$(clang-tidy --quiet --checks="$MEMCMP" fuzz/*.c $REL_TESTS -- -std=c99 -Iinclude -Isrc -Itests 2>&1)
+out=$(clang-tidy --quiet --checks="$MEMCMP" fuzz/*.c $REL_TESTS -- -std=c99 -Iinclude -Isrc -Itests -I"$gen" 2>&1)
 printf '%s\n' "$out" | grep -v '^[0-9]* warnings\? generated'
 printf '%s\n' "$out" | grep -q 'error:' && fail=1
 if [ $fail -ne 0 ]; then
