@@ -600,12 +600,18 @@ WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double 
 
 /* Exact period T [s] of the hunting orbit through (A, 0), by quadrature of
  * the ERRATA integral on the invariant (independent of the integrators),
- * relative error below 2e-14 (measured; 5e-16 on typical wheelsets) for
- * 1e-20 <= |A| <= A_max.  A = 0 gives 2 pi/omega; T(-A) = T(A);
- * V < 0 gives the same T as |V|.  Errors: EINVAL (NULL, non-finite A,
- * non-physical m), EDOMAIN (V = 0: no motion; |A| > wheelset_max_amplitude:
- * the orbit is not closed inside the physical region; T overflows),
- * ENOCONV (the quadrature did not settle).
+ * for every physical model and 0 < |A| <= A_max: relative error below 1e-13
+ * (measured against a 100-digit reference on log-uniform random models of
+ * the box h in [1e-8, 1e3], l in [0, 1 - 1e-15], k - 1 + l in [1e-15, 1e6];
+ * docs/PERFORMANCE.md).  Every cancelling difference (1 - cos theta, k - G,
+ * 1 - l, k - 1 + l) is formed directly.  A = 0 gives 2 pi/omega;
+ * T(-A) = T(A); V < 0 gives the same T as |V|.  Bounded work: at most
+ * 652 evaluations of the orbit (typically 9), each a closed form or, where
+ * that would cancel, a Gauss-Legendre sum of at most 512 terms.  Errors:
+ * EINVAL (NULL, non-finite A, non-physical m), EDOMAIN (V = 0: no motion;
+ * |A| > wheelset_max_amplitude: the orbit is not closed inside the physical
+ * region; T overflows), ENOCONV (the adaptive quadrature did not settle in
+ * 32 panels; not seen below A_max).
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_period(const wheelset_model *m, double A, double *T);
 
@@ -622,8 +628,12 @@ WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, doubl
  * inside |h tan psi| < 1) and satisfies the apex (3.1.6) and base-circle
  * (3.1.8) conditions; its orbit touches the boundary of the physical region.
  * wheelset_period succeeds at A_max and returns EDOMAIN above it.  Depends on
- * h, k, l only.  Errors: EINVAL (NULL, non-physical m), EDOMAIN (no positive
- * amplitude qualifies; not seen for a physical model).
+ * h, k, l only.  Accuracy: within a few ulp of the true boundary (margins
+ * within rounding of zero are decided in double-double).  Bounded work: a
+ * bisection on the bit patterns (at most 63 steps) of the predicate of
+ * wheelset_period (at most 52 orbit evaluations each).  Errors: EINVAL
+ * (NULL, non-physical m), EDOMAIN (no positive amplitude qualifies; not seen
+ * for a physical model).
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
 

@@ -11,7 +11,7 @@ int wheelset_omega(const wheelset_model *m, double *omega)
     double w;
     if (wheelset_model_check(m) != WHEELSET_OK || !omega)
         return WHEELSET_EINVAL;
-    w = fabs(m->V) / (m->h * (1.0 - m->l) * sqrt(m->k - 1.0 + m->l));
+    w = fabs(m->V) / (m->h * (1.0 - m->l) * sqrt(ws_kl(m)));
     if (!ws_finite(w))
         return WHEELSET_EDOMAIN;
     *omega = w;
@@ -95,7 +95,7 @@ int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *c)
     l = m->l;
     V = m->V;
     one_l = 1.0 - l;
-    kl = m->k - 1.0 + l;
+    kl = ws_kl(m);
     out.a01 = -V / (h2 * kl * one_l);
     out.b10 = V / one_l;
     out.a03 = V * (6.0 + h2 * (3.0 * one_l - (2.0 + l) * kl))

@@ -5,13 +5,14 @@
  * Method: the difference of the coincidence constraints (2.3.28)-(2.3.29)
  * gives Sigma = (chi_l + chi_r)/2 = -sin theta/(h W) (2.3.31) and
  * Delta = (chi_l - chi_r)/2 = (cos theta cos psi - l - k h^2 sin^2 psi)/(cos^2 psi W^2)
- * (2.3.30), in units of d.
+ * (2.3.30), in units of d, with cos theta cos psi - l formed as in
+ * ws_state_init.
  */
 void ws_contact_chi(const wheelset_model *m, const ws_state *s, double *chi_l, double *chi_r)
 {
     double h = m->h;
     double sigma = -s->sth / (h * s->W);
-    double delta = (s->cth * s->cpsi - m->l - m->k * h * h * s->spsi * s->spsi) / s->cW2;
+    double delta = (s->Gc2 - m->k * h * h * s->spsi * s->spsi) / s->cW2;
     *chi_l = sigma + delta;
     *chi_r = sigma - delta;
 }
@@ -35,7 +36,7 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
 {
     ws_state s;
     wheelset_contact out;
-    double h, hW, N, xs, xd, tg, tp;
+    double h, hW, N, oc, xs, xd, tg, tp;
     int rc = ws_state_init(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
@@ -43,15 +44,19 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
         return WHEELSET_EINVAL;
     h = m->h;
     hW = h * s.W;
-    N = (1.0 + h * h) * (s.cth * s.cpsi - m->l) - m->k * h * h;
+    /* N = (1 + h^2)(cos theta cos psi - l) - k h^2
+     *   = (1 - l) - h^2 (k - 1 + l) - (1 + h^2)(1 - cos theta cos psi),
+     * 1 - cos theta cos psi = (1 - cos psi) + cos psi (1 - cos theta):
+     * no term larger than the geometry makes N */
+    oc = s.upsi + s.cpsi * s.uth;
+    N = ((1.0 - m->l) - h * h * ws_kl(m)) - (1.0 + h * h) * oc;
     out.y = s.sth * N / hW;
     /* z = (cos psi W^2 - cos theta N)/(h W), expanded so that no two large
      * terms cancel (for small h the naive form loses ~1.5 digits):
-     * cos psi sin^2 theta + h^2 (cos theta (k - cos theta cos psi)
-     * - sin^2 psi/cos psi) + (1 + h^2) l cos theta. */
+     * cos psi sin^2 theta + h^2 (cos theta (k - 1 + l + 1 - cos theta
+     * cos psi) - sin^2 psi/cos psi) + l cos theta. */
     out.z = (s.cpsi * s.sth * s.sth
-             + h * h * (s.cth * (m->k - s.cth * s.cpsi) - s.spsi * s.spsi / s.cpsi)
-             + (1.0 + h * h) * m->l * s.cth) / hW;
+             + h * h * (s.cth * (ws_kl(m) + oc) - s.spsi * s.spsi / s.cpsi) + m->l * s.cth) / hW;
     ws_contact_chi(m, &s, &out.chi_l, &out.chi_r);
     xs = (1.0 + h * h) * s.spsi * s.sth / hW;
     xd = -s.spsi * N / s.cW2;

@@ -27,6 +27,17 @@ int ws_psi_check(const wheelset_model *m, double psi, double *cpsi, double *spsi
     return WHEELSET_OK;
 }
 
+/*
+ * Method: 1 - cos x = sin^2 x/(1 + cos x) for cos x > 0 (no cancellation,
+ * no further trigonometry); then, with e = k - 1 + l and 1 - l of ws_kl,
+ *   cos^2 psi G = (1 - l) - (1 - cos psi) - cos psi (1 - cos theta),
+ *   cos^2 psi (k - G) = n(cos psi) + cos psi (1 - cos theta),
+ *   n(cos psi) = e + (1 - cos psi)(1 - 2k + k (1 - cos psi))
+ * (for cos psi >= 1/2; below, where these terms would cancel instead, the
+ * plain forms: ws_gc2, ws_n_of_u),
+ * so that a tiny k - 1 + l or 1 - l keeps its digits (the plain
+ * k - (cos theta cos psi - l)/cos^2 psi loses the factor (k + l)/(k - G)).
+ */
 int ws_state_init(const wheelset_model *m, double psi, double theta, ws_state *s)
 {
     double c2;
@@ -41,7 +52,10 @@ int ws_state_init(const wheelset_model *m, double psi, double theta, ws_state *s
     s->sth = sin(theta);
     s->W2 = s->cW2 / c2;
     s->W = sqrt(s->W2);
-    s->G = (s->cth * s->cpsi - m->l) / c2;
-    s->kG = m->k - s->G;
+    s->upsi = s->spsi * s->spsi / (1.0 + s->cpsi);
+    s->uth = s->cth > 0.0 ? s->sth * s->sth / (1.0 + s->cth) : 1.0 - s->cth;
+    s->Gc2 = ws_gc2(m->l, s->upsi, s->cpsi, s->uth, s->cth);
+    s->G = s->Gc2 / c2;
+    s->kG = (ws_n_of_u(m->k, ws_kl(m), m->l, s->upsi, s->cpsi) + s->cpsi * s->uth) / c2;
     return WHEELSET_OK;
 }

@@ -47,12 +47,50 @@ static inline int ws_all_finite(const double *x, int n)
     return 1;
 }
 
+/* k - 1 + l (R-hat/(d h)) and 1 - l (d-hat/d) of the model's doubles, each
+ * with a single rounding, so that a tiny k - 1 + l keeps its digits: 1 - l
+ * is exact for l >= 1/2 (Sterbenz), and so is k - 1 for 1/2 <= k <= 2; for
+ * k > 2 the result exceeds 1, for k, l < 1/2 it is negative. */
+static inline double ws_kl(const wheelset_model *m)
+{
+    return m->l >= 0.5 ? m->k - (1.0 - m->l) : (m->k - 1.0) + m->l;
+}
+
+/* 1 - cos x = 2 sin^2(x/2), without cancellation. */
+static inline double ws_one_minus_cos(double x)
+{
+    double s = sin(0.5 * x);
+    return 2.0 * s * s;
+}
+
+/* n(c) = k c^2 - c + l at c = cos psi, given u = 1 - cos psi as well:
+ * for c >= 1/2 as n = (k - 1 + l) + u (1 - 2k + k u), for c < 1/2 as
+ * (k c - 1) c + l (there the first form's terms, ~k, cancel to ~l).
+ * cos^2 psi (k - G) = n + cos psi (1 - cos theta): the numerator of k - G,
+ * which vanishes at the saddles (psi_3,4, 0) and tends to k - 1 + l at the
+ * origin. */
+static inline double ws_n_of_u(double k, double kl, double l, double u, double c)
+{
+    return u <= 0.5 ? kl + u * ((1.0 - 2.0 * k) + k * u) : (k * c - 1.0) * c + l;
+}
+
+/* cos^2 psi G = cos theta cos psi - l, given u = 1 - cos psi, c = cos psi,
+ * F = 1 - cos theta and cos theta: as (1 - l) - u - c F for c >= 1/2 (a
+ * small 1 - l keeps its digits), as c cos theta - l below. */
+static inline double ws_gc2(double l, double u, double c, double F, double cth)
+{
+    return u <= 0.5 ? ((1.0 - l) - u) - c * F : c * cth - l;
+}
+
 /* The parts of a state (psi, theta) that every formula of section 2.3 uses. */
 typedef struct ws_state {
     double cpsi, spsi;   /* cos psi > 0, sin psi */
     double cth, sth;     /* cos theta, sin theta */
     double cW2;          /* cos^2 psi W^2 = cos^2 psi - h^2 sin^2 psi > 0 */
     double W2, W;        /* W^2 = 1 - h^2 tan^2 psi (2.3.16), W */
+    double upsi;         /* 1 - cos psi */
+    double uth;          /* 1 - cos theta */
+    double Gc2;          /* cos^2 psi G = cos theta cos psi - l */
     double G;            /* (cos theta cos psi - l)/cos^2 psi, ERRATA notation */
     double kG;           /* k - G */
 } ws_state;

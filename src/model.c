@@ -11,7 +11,7 @@ int wheelset_model_check(const wheelset_model *m)
         return WHEELSET_EINVAL;
     if (!ws_finite(m->h) || !ws_finite(m->k) || !ws_finite(m->l) || !ws_finite(m->V))
         return WHEELSET_EINVAL;
-    if (!(m->h > 0.0) || !(1.0 - m->l > 0.0) || !(m->k - 1.0 + m->l > 0.0))
+    if (!(m->h > 0.0) || !(1.0 - m->l > 0.0) || !(ws_kl(m) > 0.0))
         return WHEELSET_EINVAL;
     return WHEELSET_OK;
 }

@@ -3,6 +3,7 @@
  * the thesis").  The period is a quadrature on the first integral
  * (src/invariant.c), independent of the integrators. */
 #include "internal.h"
+#include "ddouble.h"
 
 #define WS_PI 3.14159265358979323846
 
@@ -10,11 +11,11 @@
 #define WS_TINY_AMPLITUDE 1e-20
 /* Relative agreement of two successive trapezoidal sums (N and 2N
  * intervals).  The convergence is geometric in N, so the error of the 2N sum
- * is about the square of this difference: see WS_QUAD_TOL in the Accuracy
- * note of wheelset_period for the validation. */
+ * is about the square of this difference (see wheelset_period). */
 #define WS_QUAD_TOL 1e-9
-/* Interval limit of the trapezoidal rule on [0, pi/2] (2^16). */
-#define WS_QUAD_NMAX 65536L
+/* Interval limit of the trapezoidal rule on [0, pi/2]; beyond it the
+ * adaptive Gauss-Kronrod rule takes over. */
+#define WS_QUAD_NMAX 128L
 /* Intervals of the first trapezoidal sum, whose margins are kept. */
 #define WS_NSAMPLE 8
 /* Nodes with tabulated trigonometry: those of the sums with 8 ... 64
@@ -23,6 +24,23 @@
 /* Golden-section steps of the margin refinement: the bracket of width
  * pi/8 shrinks to 1e-9 rad. */
 #define WS_GOLDEN_STEPS 42
+/* Below this lam (the distance of the integrand's near singularity from
+ * eps = 0) the period uses the sinh-transformed Gauss-Kronrod rule: the
+ * trapezoidal rule would need about 9/lam intervals. */
+#define WS_SINH_LAMBDA 0.25
+/* Adaptive Gauss-Kronrod: first panels, panel limit (15 nodes each) and
+ * the relative bound on the sum of |Kronrod - Gauss|. */
+#define WS_GK_START 4
+#define WS_GK_PANELS 32
+#define WS_GK_TOL 1e-10
+/* The closed form of 1 - cos theta on the orbit is used while the sum of
+ * the magnitudes of its bracket's terms is at most this many times the
+ * bracket (its rounding error, in ulp); beyond, the integral form. */
+#define WS_BETA_COND 32.0
+/* An apex margin below this fraction of its two terms (k - Delta, Sigma)
+ * is recomputed in double-double (ws_apex_margin_dd): the double margin's
+ * error is below ~1e-14 of them (1 - cos theta within WS_BETA_COND ulp). */
+#define WS_APEX_DD 5e-13
 
 /* cos eps, sin eps, sin^2(eps/2) of the interior trapezoidal nodes eps on
  * [0, pi/2], in the order they are used: k pi/16 (k = 1..7), then the new
@@ -94,12 +112,48 @@ static const double ws_nodes[WS_NTABLE][3] = {
     { 0.024541228522912288, 0.9996988186962042, 0.48772938573854385 },
 };
 
-/* The orbit through (A, 0), 0 < A, and the values at its turning point. */
+/* Gauss-Kronrod 7-15 on [-1, 1]: the nonnegative Kronrod abscissae (odd
+ * positions are the Gauss nodes), the Kronrod weights and the Gauss weights
+ * of the nodes xgk[1], xgk[3], xgk[5] and 0.  Computed with 50-digit mpmath
+ * (Legendre roots, Kronrod nodes by Newton on the exactness of degrees 16-22,
+ * weights from the moment equations); they agree with QUADPACK's dqk15. */
+static const double ws_xgk[8] = { 0.99145537112081264, 0.94910791234275852, 0.86486442335976907,
+                                  0.74153118559939444, 0.58608723546769113, 0.40584515137739717,
+                                  0.20778495500789847, 0.0 };
+static const double ws_wgk[8] = { 0.022935322010529225, 0.063092092629978553, 0.10479001032225018,
+                                  0.14065325971552592,  0.1690047266392679,   0.19035057806478541,
+                                  0.20443294007529889,  0.20948214108472783 };
+static const double ws_wg[4] = { 0.12948496616886969, 0.27970539148927667, 0.38183005050511894,
+                                 0.41795918367346939 };
+
+/* Gauss-Legendre 4 and 8 on [-1, 1]: nonnegative nodes and their weights
+ * (30-digit mpmath, Legendre roots by Newton). */
+static const double ws_x4[2] = { 0.86113631159405258, 0.33998104358485626 };
+static const double ws_w4[2] = { 0.34785484513745386, 0.65214515486254614 };
+static const double ws_x8[4] = { 0.96028985649753623, 0.79666647741362674, 0.52553240991632899,
+                                 0.1834346424956498 };
+static const double ws_w8[4] = { 0.10122853629037626, 0.22238103445337447, 0.31370664587788729,
+                                 0.36268378337836198 };
+
+/* The orbit through (A, 0), 0 < A < pi/2, and the values at its turning
+ * point, every difference formed directly (see wheelset_period). */
 typedef struct ws_orbit {
-    double h, k, l, h2, B;
-    double A;
-    double cA, sA, PA, WA; /* cos A, sin A, P(A) = cos A W(A), W(A) */
+    double h, h2, B, k, l;
+    double kl;            /* k - 1 + l (ws_kl) */
+    double A, cA, sA, uA; /* cos A, sin A, 1 - cos A */
+    double P2A, PA, WA;   /* P(A)^2 = cos^2 A - h^2 sin^2 A, P(A) = cos A W(A), W(A) */
+    double nA;            /* n(cos A) = cos^2 A (k - G(A, 0)), > 0 below the saddle */
+    double logPA, logh;   /* log P(A), log h (ws_orbit_F_quad) */
+    int apex;             /* 0 when l = 0: the apex curve is the separatrix */
+    struct ws_orbit_dd *dd; /* the turning point in double-double, on demand */
 } ws_orbit;
+
+/* The orbit's turning-point values in double-double (ws_apex_margin_dd),
+ * filled on first use. */
+typedef struct ws_orbit_dd {
+    int ready;
+    ws_dd h2, B, e, sA, uA, cA, sA2, PA2, PA, WA;
+} ws_orbit_dd;
 
 /* q - atan q, without cancellation for small |q|. */
 static double ws_q_minus_atan(double q)
@@ -118,71 +172,329 @@ static double ws_q_minus_atan(double q)
     return q * q2 * s;
 }
 
+/* n(cos A) in double-double, rounded: the sign that decides closure within
+ * a few ulp of the saddle (sin A and 1 - cos A by ws_dd_sin_omc, k - 1 + l
+ * exactly). */
+static double ws_n_dd(const ws_orbit *o)
+{
+    ws_dd s, u, n;
+    ws_dd_sin_omc(o->A, &s, &u);
+    if (u.hi <= 0.5) {
+        ws_dd e = ws_dd_add(ws_two_sum(o->k, -1.0), ws_dd_make(o->l, 0.0));
+        n = ws_dd_add(e, ws_dd_mul(u, ws_dd_add(ws_two_sum(1.0, -2.0 * o->k), ws_dd_mul_d(u, o->k))));
+    } else {
+        ws_dd c = ws_dd_sub(ws_dd_make(1.0, 0.0), u);
+        n = ws_dd_add(ws_dd_mul(ws_dd_sub(ws_dd_mul_d(c, o->k), ws_dd_make(1.0, 0.0)), c),
+                      ws_dd_make(o->l, 0.0));
+    }
+    return n.hi + n.lo;
+}
+
+/*
+ * The orbit's turning point and closure.  EDOMAIN unless the level set
+ * through (A, 0) is a closed curve around the origin inside the tangency
+ * domain: P(A)^2 > 0 and n(c) = k c^2 - c + l > 0 for c in [cos A, 1], so
+ * that 1 - cos theta = W(psi) int_{cos A}^{cos psi} h^2 n(c)/(c P(c)^3) dc
+ * (the linear ODE d cos(theta)/d psi = Z2 solved with the integrating factor
+ * 1/W) is positive for psi in [0, A).  n is convex with n(1) = k - 1 + l > 0
+ * and its vertex at c* = 1/(2k), so n > 0 on [cos A, 1] iff n(cos A) > 0 and
+ * (c* <= cos A, c* >= 1 or n(c*) = l - 1/(4k) > 0): the orbit stays inside
+ * the separatrix through the saddles (psi_3,4, 0), where n(cos psi) = 0.
+ */
+static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd)
+{
+    double ahs;
+    dd->ready = 0;
+    o->dd = dd;
+    if (!(A > 0.0) || !(A < WS_PI_2))
+        return WHEELSET_EDOMAIN;
+    o->h = m->h;
+    o->h2 = m->h * m->h;
+    o->B = 1.0 + o->h2;
+    o->k = m->k;
+    o->l = m->l;
+    o->kl = ws_kl(m);
+    o->A = A;
+    o->cA = cos(A);
+    o->sA = sin(A);
+    o->uA = ws_one_minus_cos(A);
+    ahs = o->h * o->sA;
+    o->P2A = (o->cA - ahs) * (o->cA + ahs);
+    if (!(o->P2A > 0.0) || !(o->cA > 0.0))
+        return WHEELSET_EDOMAIN;
+    o->PA = sqrt(o->P2A);
+    o->WA = o->PA / o->cA;
+    o->logPA = log(o->PA);
+    o->logh = log(o->h);
+    o->nA = ws_n_of_u(o->k, o->kl, o->l, o->uA, o->cA);
+    if (fabs(o->nA) <= 1e-12 * (o->kl + o->uA * fabs(1.0 - 2.0 * o->k) + o->k * o->uA * o->uA
+                                + o->l))
+        o->nA = ws_n_dd(o); /* within rounding of the saddle */
+    if (!(o->nA > 0.0))
+        return WHEELSET_EDOMAIN;
+    if (!(2.0 * o->k * o->cA >= 1.0) && !(2.0 * o->k <= 1.0) && !(4.0 * o->k * o->l > 1.0))
+        return WHEELSET_EDOMAIN;
+    o->apex = m->l != 0.0;
+    return WHEELSET_OK;
+}
+
+/* n(c) at c = 1 - u, with c - cos A = cc >= 0 given directly: from n(cos A)
+ * when k (c + cos A) - 1 >= 0 (two positive terms near the saddle), else
+ * from k - 1 + l (ws_n_of_u). */
+static double ws_orbit_n(const ws_orbit *o, double u, double cc)
+{
+    double w = o->k * ((1.0 - u) + o->cA) - 1.0;
+    return w >= 0.0 ? o->nA + cc * w : ws_n_of_u(o->k, o->kl, o->l, u, 1.0 - u);
+}
+
+/*
+ * 1 - cos theta on the orbit at psi from the linear ODE d cos(theta)/d psi
+ * = Z2 integrated with the factor 1/W:
+ *   1 - cos theta = W(psi) h^2 int_{cos A}^{cos psi} n(c)/(c P(c)^3) dc,
+ * P(c)^2 = (1 + h^2) c^2 - h^2, written in s = log P (c dc = P dP/B):
+ *   = W(psi) h^2 int_{log P(A)}^{log P(psi)} n(c)/((P^2 + h^2) P) ds,
+ * whose integrand is analytic in the strip |Im s| < pi/2 (its only
+ * singularities are P^2 = -h^2), however close P(A) comes to 0 (tangency).
+ * Gauss-Legendre: GL4 when the length L = log(P(psi)/P(A)) <= 0.01, else
+ * GL8 on panels of length at most 0.4 d, d the distance of the interval from
+ * the nearest singularity log h + i pi/2 (d >= pi/2; half-length/distance
+ * <= 0.2 each: error below 1e-16), at most 64 panels (512 nodes; L <= 40,
+ * P(A) >= 4e-18 when d = pi/2).  The offsets use
+ * 2 x 8 expm1 per call, not per node.  Every node value is a product of positive factors and n (from
+ * ws_orbit_n), with the differences formed directly: P - P(A) =
+ * P(A) expm1(s - log P(A)), P(psi) - P = P expm1(log P(psi) - s),
+ * c - cos A = (P^2 - P(A)^2)/(B (c + cos A)), 1 - c = (1 - cos psi) +
+ * (P(psi)^2 - P^2)/(B (cos psi + c)).  dPp = P(psi) - P(A) and up =
+ * 1 - cos psi are given.
+ */
+static double ws_orbit_F_quad(const ws_orbit *o, double W, double cp, double up, double dPp)
+{
+    double Pp = o->PA + dPp, L = log1p(dPp / o->PA), pw, sum = 0.0, g[8], gm[8], E[64], M[64];
+    int m, j, i, npt;
+    const double *x, *wt;
+    if (L <= 0.01) {
+        m = 1;
+        npt = 2;
+        x = ws_x4;
+        wt = ws_w4;
+    } else {
+        /* the nearest singularity, s = log h + i pi/2, seen from [log P(A),
+         * log P(A) + L]: panels up to 0.4 times that distance */
+        double lo = o->logPA, hi = o->logPA + L, dre = 0.0, dist;
+        if (o->logh > hi)
+            dre = o->logh - hi;
+        else if (o->logh < lo)
+            dre = lo - o->logh;
+        dist = sqrt(dre * dre + 0.25 * WS_PI * WS_PI);
+        m = (int)ceil(L / (0.4 * dist));
+        if (m > 64)
+            m = 64; /* L > 40: P(A) < 4e-18, within an ulp of tangency */
+        npt = 4;
+        x = ws_x8;
+        wt = ws_w8;
+    }
+    pw = L / (double)m; /* panel length in s */
+    /* expm1 of a node's offset in its panel (from either end), and
+     * E[j] = e^(j pw), M[j] = e^(j pw) - 1: then
+     * expm1(j pw + t) = M[j] + E[j] expm1(t), two positive terms */
+    for (i = 0; i < 2 * npt; i++) {
+        double xi = i < npt ? -x[i] : x[i - npt];
+        g[i] = expm1(0.5 * pw * (1.0 + xi));
+        gm[i] = expm1(0.5 * pw * (1.0 - xi));
+    }
+    E[0] = 1.0;
+    M[0] = 0.0;
+    if (m > 1) {
+        double step = expm1(pw);
+        for (j = 1; j < m; j++) {
+            M[j] = M[j - 1] + E[j - 1] * step;
+            E[j] = 1.0 + M[j];
+        }
+    }
+    for (j = 0; j < m; j++) {
+        for (i = 0; i < 2 * npt; i++) {
+            double dA = o->PA * (M[j] + E[j] * g[i]);                 /* P - P(A) */
+            double P = o->PA + dA;
+            double dp = P * (M[m - 1 - j] + E[m - 1 - j] * gm[i]);    /* P(psi) - P */
+            double c = sqrt((P * P + o->h2) / o->B);
+            double cc = dA * (P + o->PA) / (o->B * (c + o->cA)); /* c - cos A */
+            double u = up + dp * (Pp + P) / (o->B * (cp + c));  /* 1 - c */
+            sum += wt[i < npt ? i : i - npt] * ws_orbit_n(o, u, cc) / ((P * P + o->h2) * P);
+        }
+    }
+    return W * o->h2 * (0.5 * pw) * sum;
+}
+
+/*
+ * The apex margin k - Delta - Sigma of the orbit point at psi (double
+ * psi in [0, A]) in double-double, for points that lie on the apex curve to
+ * more digits than double precision resolves.  That happens near the
+ * separatrix when l is small: for l = 0 the apex curve is the separatrix
+ * itself (the level set through the saddles; the test suite checks this at
+ * 40 digits), so for small l > 0 the orbits near A_max follow the apex
+ * curve to O(l) all along, and their top lies within ~sqrt(l) of it: a
+ * double margin there is rounding, and A_max would be misplaced by up to
+ * ~eps/sqrt(l) relative.  Same formulas as ws_orbit_point, every quantity
+ * in double-double: sin and 1 - cos of psi and A (ws_dd_sin_omc), k - 1 + l
+ * and h^2 exactly, q - atan q by ws_dd_x_minus_atan.  *ok = 0 (the double
+ * value stands) only outside tangency.
+ */
+static double ws_apex_margin_dd(const ws_orbit *o, double psi, int *ok)
+{
+    ws_orbit_dd *d = o->dd;
+    ws_dd one = ws_dd_make(1.0, 0.0), s, c, sp, up, cp, sig, P2, P, W, Sp, PP, Sw, a, bma, amc;
+    ws_dd beta, q, F, n, X, Y;
+    *ok = 0;
+    if (!d->ready) {
+        ws_dd_sin_omc(o->A, &s, &c);
+        d->h2 = ws_two_prod(o->h, o->h);
+        d->B = ws_dd_add(one, d->h2);
+        d->e = ws_dd_add(ws_two_sum(o->k, -1.0), ws_dd_make(o->l, 0.0));
+        d->sA = s;
+        d->uA = c;
+        d->cA = ws_dd_sub(one, d->uA);
+        d->sA2 = ws_dd_mul(d->sA, d->sA);
+        d->PA2 = ws_dd_sub(ws_dd_mul(d->cA, d->cA), ws_dd_mul(d->h2, d->sA2));
+        if (!(d->PA2.hi > 0.0))
+            return 0.0;
+        d->PA = ws_dd_sqrt(d->PA2);
+        d->WA = ws_dd_div(d->PA, d->cA);
+        d->ready = 1;
+    }
+    ws_dd_sin_omc(psi, &sp, &up);
+    cp = ws_dd_sub(one, up);
+    sig = ws_dd_sub(d->sA2, ws_dd_mul(sp, sp));
+    P2 = ws_dd_sub(ws_dd_mul(cp, cp), ws_dd_mul(d->h2, ws_dd_mul(sp, sp)));
+    if (!(P2.hi > 0.0) || !(sig.hi >= 0.0))
+        return 0.0;
+    P = ws_dd_sqrt(P2);
+    W = ws_dd_div(P, cp);
+    Sp = ws_dd_add(P, d->PA);
+    PP = ws_dd_mul(P, d->PA);
+    Sw = ws_dd_add(W, d->WA);
+    a = ws_dd_div(W, ws_dd_mul(Sp, PP));
+    bma = ws_dd_div(ws_dd_mul(W, ws_dd_div(ws_dd_mul(d->B, ws_dd_add(ws_dd_mul(ws_dd_mul(sp, sp), d->PA2),
+                                                                     d->sA2)),
+                                           ws_dd_add(one, PP))),
+                    ws_dd_mul(ws_dd_mul(Sp, PP), ws_dd_add(d->h2, PP)));
+    amc = ws_dd_neg(ws_dd_div(ws_dd_add(ws_dd_mul(ws_dd_mul(cp, W), d->uA), ws_dd_mul(ws_dd_mul(d->cA, d->WA), up)),
+                              ws_dd_mul(ws_dd_mul(ws_dd_mul(ws_dd_mul(cp, cp), ws_dd_mul(d->cA, d->cA)), d->WA),
+                                        ws_dd_mul(Sp, Sw))));
+    beta = ws_dd_add(ws_dd_add(ws_dd_mul(d->e, a), ws_dd_mul_d(bma, o->l)), amc);
+    q = ws_dd_div(ws_dd_mul_d(ws_dd_div(ws_dd_mul(d->B, sig), Sp), o->h), ws_dd_add(d->h2, PP));
+    F = ws_dd_add(ws_dd_mul(ws_dd_mul(sig, d->h2), beta),
+                  ws_dd_mul(ws_dd_div_d(ws_dd_mul_d(W, o->l), o->h), ws_dd_x_minus_atan(q)));
+    if (!(F.hi > 0.0) || !(F.hi < 1.0))
+        return 0.0;
+    /* n(cos psi) = e + (1 - cos psi)(1 - 2k + k (1 - cos psi)) */
+    n = ws_dd_add(d->e, ws_dd_mul(up, ws_dd_add(ws_dd_make(1.0 - 2.0 * o->k, 0.0), ws_dd_mul_d(up, o->k))));
+    X = ws_dd_div(ws_dd_add(n, ws_dd_mul(cp, F)), P2);
+    Y = ws_dd_div(ws_dd_sqrt(ws_dd_mul(F, ws_dd_sub(ws_dd_make(2.0, 0.0), F))), ws_dd_mul_d(W, o->h));
+    *ok = 1;
+    return ws_dd_sub(X, Y).hi;
+}
+
+
 /*
  * The point of the upper half (theta >= 0) of the orbit at psi in [0, A],
- * given cos psi, sin psi and ss = sin(A - psi) sin(A + psi) = sin^2 A -
- * sin^2 psi, formed by the caller without cancellation.  F = 1 - cos theta
- * is formed from the invariant as a sum of differences between psi and A,
- * see wheelset_period.  On success: *rate = sin(theta) W/(cos psi D)
- * (= sin(theta) S/|V|) and *margin = the smaller of the apex
- * (k - Delta - |Sigma|) and base (Delta - |Sigma|) margins, > 0 inside the
- * physical region.  EDOMAIN: outside the tangency domain, F not in (0, 1),
- * D <= 0.
+ * given psi and x = (A - psi)/2 >= 0 (formed by the caller from the node, not
+ * as a difference).  With P = cos psi W = sqrt(1 - B sin^2 psi),
+ * sigma = sin(A - psi) sin(A + psi) = sin^2 A - sin^2 psi, Sp = P + P(A),
+ * PP = P P(A), Sw = W + W(A):
+ *   1 - cos theta = sigma h^2 beta + (l W/h)(q - atan q),
+ *   beta = (k - 1 + l) a + l (b - a) + (a - c),
+ *   a = W/(Sp PP),  b - a = W (1 - PP)/(Sp PP (h^2 + PP)),
+ *   1 - PP = B (sin^2 psi P(A)^2 + sin^2 A)/(1 + PP),
+ *   a - c = -(cos psi W (1 - cos A) + cos A W(A) (1 - cos psi))
+ *           /(cos^2 psi cos^2 A W(A) Sp Sw),
+ *   q = h (P - P(A))/(h^2 + PP), P - P(A) = B sigma/Sp,
+ * the invariant's level set with k = (k - 1 + l) + (1 - l) substituted, so
+ * that no term is larger than the result by more than the orbit's own
+ * geometry requires (the printed form loses the factor (k + l)/(k - 1 + l)).
+ * Then cos^2 psi G = (1 - l) - (1 - cos psi) - cos psi (1 - cos theta),
+ * cos^2 psi (k - G) = n(cos psi) + cos psi (1 - cos theta) with
+ * n(cos psi) = n(cos A) + (cos psi - cos A)(k (cos psi + cos A) - 1) when the
+ * last factor is >= 0 (two positive terms near the saddle), else from
+ * ws_n_of_u; cos psi - cos A = 2 sin((A + psi)/2) sin(x).
+ * On success: *g = A cos psi D/(sin theta W), the integrand of the period
+ * divided by sin eps, and (unless margin is NULL: the quadrature needs no
+ * margins) *margin = the smaller of the apex
+ * (k - Delta - Sigma = cos^2 psi (k - G)/P^2 - Sigma, skipped when l = 0) and
+ * base (Delta - Sigma) margins.  EDOMAIN: outside tangency, 1 - cos theta not
+ * in (0, 1), D <= 0.
  */
-static int ws_orbit_point(const ws_orbit *o, double cp, double sp, double ss, double *rate,
-                          double *margin)
+static int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *margin)
 {
-    double ahs, P2, P, W, sumP, PP, sumW, dP, q, brk, F, s2, st, ct, G, D, Sig, Del, mA, mB;
-    ahs = o->h * fabs(sp);
+    double cp, sp, up, sx, cx, sig, dc, ahs, P2, P, W, Sp, PP, Sw, a, bma, amc, beta, q, F;
+    double n, s2, st, kGc2, Gc2, D, Sig, mA, mB, v;
+    cp = cos(psi);
+    sp = sin(psi);
+    up = ws_one_minus_cos(psi);
+    sx = sin(x);
+    cx = cos(x);
+    sig = 2.0 * sx * cx * (o->sA * cp + o->cA * sp);
+    dc = 2.0 * sin(o->A - x) * sx;
+    ahs = o->h * sp;
     P2 = (cp - ahs) * (cp + ahs);
     if (!(P2 > 0.0) || !(cp > 0.0))
         return WHEELSET_EDOMAIN;
     P = sqrt(P2);
     W = P / cp;
-    sumP = P + o->PA;
+    Sp = P + o->PA;
     PP = P * o->PA;
-    sumW = W + o->WA;
-    dP = o->B * ss / sumP; /* P(psi) - P(A) */
-    q = o->h * dP / (o->h2 + PP);
-    brk = o->k * W / (sumP * PP) + o->l * o->B * W / ((o->h2 + PP) * sumP * PP)
-          - 1.0 / (o->cA * o->cA * cp * cp * sumW * o->WA);
-    F = ss * o->h2 * brk + (o->l * W / o->h) * ws_q_minus_atan(q);
+    Sw = W + o->WA;
+    a = W / (Sp * PP);
+    bma = W * (o->B * (sp * sp * o->P2A + o->sA * o->sA) / (1.0 + PP)) / (Sp * PP * (o->h2 + PP));
+    amc = -(cp * W * o->uA + o->cA * o->WA * up) / (cp * cp * o->cA * o->cA * o->WA * Sp * Sw);
+    a *= o->kl;
+    bma *= o->l;
+    beta = a + bma + amc;
+    if (a + bma - amc <= WS_BETA_COND * beta) {
+        q = o->h * (o->B * sig / Sp) / (o->h2 + PP);
+        F = sig * o->h2 * beta + (o->l * W / o->h) * ws_q_minus_atan(q);
+    } else {
+        F = ws_orbit_F_quad(o, W, cp, up, o->B * sig / Sp); /* the bracket cancels */
+    }
     if (!(F > 0.0) || !(F < 1.0))
         return WHEELSET_EDOMAIN;
+    n = ws_orbit_n(o, up, dc);
     s2 = F * (2.0 - F);
     st = sqrt(s2);
-    ct = 1.0 - F;
-    G = (ct * cp - o->l) / (cp * cp);
-    D = G * (o->k - G) * o->h2 + s2 * W * W;
+    kGc2 = n + cp * F;
+    Gc2 = ws_gc2(o->l, up, cp, F, 1.0 - F);
+    D = Gc2 * kGc2 * o->h2 / (cp * cp * cp * cp) + s2 * W * W;
     if (!(D > 0.0))
         return WHEELSET_EDOMAIN;
-    Sig = st / (o->h * W);
-    Del = (ct * cp - o->l - o->k * o->h2 * sp * sp) / P2;
-    mA = o->k - Del - Sig;
-    mB = Del - Sig;
-    *margin = mA < mB ? mA : mB;
-    *rate = st * W / (cp * D);
-    if (!(*rate > 0.0))
+    v = o->A * cp * D / (st * W);
+    if (!ws_finite(v) || !(v > 0.0))
         return WHEELSET_EDOMAIN;
+    *g = v;
+    if (!margin)
+        return WHEELSET_OK;
+    Sig = st / (o->h * W);
+    mB = (Gc2 - o->k * o->h2 * sp * sp) / P2 - Sig;
+    mA = kGc2 / P2 - Sig;
+    if (o->apex && fabs(mA) <= WS_APEX_DD * (kGc2 / P2 + Sig)) {
+        int ok;
+        double v2 = ws_apex_margin_dd(o, psi, &ok);
+        if (ok)
+            mA = v2;
+    }
+    *margin = o->apex && mA < mB ? mA : mB;
     return WHEELSET_OK;
 }
 
-/* The integrand A sin(eps)/(sin theta S/|V|) at the node eps with
- * ce = cos eps, se = sin eps, sh2 = sin^2(eps/2), and the margin there:
- * psi = A ce, A - psi = 2 A sh2, sin(A + psi) = sin A cos psi + cos A sin psi
- * (two positive terms). */
+/* The period integrand f = A sin(eps) cos psi D/(sin theta W) and the margin
+ * at a node with ce = cos eps, se = sin eps, sh2 = sin^2(eps/2):
+ * psi = A ce, x = (A - psi)/2 = A sh2. */
 static int ws_orbit_node3(const ws_orbit *o, double ce, double se, double sh2, double *f,
                           double *margin)
 {
-    double psi = o->A * ce, cp = cos(psi), sp = sin(psi), rate, v;
-    double ss = sin(2.0 * o->A * sh2) * (o->sA * cp + o->cA * sp);
-    int rc = ws_orbit_point(o, cp, sp, ss, &rate, margin);
+    double g;
+    int rc = ws_orbit_point(o, o->A * ce, o->A * sh2, &g, margin);
     if (rc != WHEELSET_OK)
         return rc;
-    v = o->A * se / rate;
-    if (!ws_finite(v))
-        return WHEELSET_EDOMAIN;
-    *f = v;
+    *f = g * se;
     return WHEELSET_OK;
 }
 
@@ -263,94 +575,201 @@ static int ws_refine_margin(const ws_orbit *o, const double marg[WS_NSAMPLE + 1]
                             smin + 1 == WS_NSAMPLE ? 0.5 * WS_PI : (double)(smin + 1) * step);
 }
 
+/* The first trapezoidal sum's samples of an orbit: the ends f0 (the limit
+ * at eps = 0), ftop (eps = pi/2) and the 7 interior values, with the margins
+ * at all 9. */
+typedef struct ws_samples {
+    double f0, ftop, f[WS_NSAMPLE - 1];
+} ws_samples;
+
 /*
- * |V| T of the orbit through (A, 0), A > 0 (a function of h, k, l only), and
- * the number of integrand nodes used.  EDOMAIN when the orbit is not closed
- * inside the physical region (see wheelset_max_amplitude), ENOCONV when the
- * midpoint sums do not settle within WS_QUAD_NMAX nodes.
+ * The physical-orbit predicate that defines wheelset_max_amplitude: the
+ * orbit through (A, 0) is closed (ws_orbit_setup), and the apex and base
+ * margins are >= 0 at the turning point, the top, the 7 interior nodes of the
+ * 8-interval trapezoidal rule and, by golden-section search, around the
+ * smallest of these 9 samples (ws_refine_margin).  At the turning point
+ * (A, 0): Sigma = 0, k - Delta = n(cos A)/P(A)^2 > 0 (closure), and
+ * Delta = ((1 - l) - (1 - cos A) - k h^2 sin^2 A)/P(A)^2.  Fills *smp for the
+ * quadrature.  At most WS_NSAMPLE + 2 + WS_GOLDEN_STEPS orbit points.
  */
-static int ws_period_scaled(const wheelset_model *m, double A, double *VT, long *nodes)
+static int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd,
+                             ws_samples *smp)
 {
-    ws_orbit o;
-    double ahs, P2, rate, margin, G, DA, DelA, sum, sum4, Mold, Mnew, step, f, disc, cs;
-    double Q, f0, ftop, ends, marg[WS_NSAMPLE + 1];
-    long N, j, t;
-    int rc;
-    o.h = m->h;
-    o.k = m->k;
-    o.l = m->l;
-    o.h2 = m->h * m->h;
-    o.B = 1.0 + o.h2;
-    o.A = A;
-    if (!(A < WS_PI_2))
+    double marg[WS_NSAMPLE + 1], GA, DelA, f0, g, margin;
+    long j;
+    int rc = ws_orbit_setup(m, A, o, dd);
+    if (rc != WHEELSET_OK)
+        return rc;
+    GA = ws_gc2(o->l, o->uA, o->cA, 0.0, 1.0); /* cos^2 A G(A, 0) = cos A - l */
+    DelA = (GA - o->k * o->h2 * o->sA * o->sA) / o->P2A;
+    GA /= o->cA * o->cA;
+    if (!(GA > 0.0) || !(DelA >= 0.0))
         return WHEELSET_EDOMAIN;
-    o.cA = cos(A);
-    o.sA = sin(A);
-    /* closed: below the saddles (psi_s, 0) of wheelset_saddles, where they
-     * exist (the separatrix), cos psi_s = (1 + sqrt(1 - 4kl))/(2k) */
-    disc = 1.0 - 4.0 * o.k * o.l;
-    if (disc > 0.0) {
-        cs = (1.0 + sqrt(disc)) / (2.0 * o.k);
-        if (cs > 0.0 && cs < 1.0 && cs > 2.0 * o.l && cs * cs * o.B > o.h2 && !(o.cA > cs))
-            return WHEELSET_EDOMAIN;
-    }
-    /* and inside tangency */
-    ahs = o.h * o.sA;
-    P2 = (o.cA - ahs) * (o.cA + ahs);
-    if (!(P2 > 0.0) || !(o.cA > 0.0))
+    marg[0] = o->apex && o->nA / o->P2A < DelA ? o->nA / o->P2A : DelA;
+    /* the integrand's limit at eps = 0: with 1 - cos theta ~ sigma Q,
+     * Q = h^2 n(cos A)/(2 cos^3 A P(A)^2) (d cos theta/d psi = Z2 at (A, 0)),
+     * sigma ~ A sin(2A) eps^2/2 and D(A, 0) = G(A) n(cos A) h^2/cos^2 A:
+     * f(0) = h cos A G(A) sqrt(n(cos A) A/sin A) */
+    f0 = o->h * o->cA * GA * sqrt(o->nA * (A / o->sA));
+    if (!ws_finite(f0) || !(f0 > 0.0))
         return WHEELSET_EDOMAIN;
-    o.PA = sqrt(P2);
-    o.WA = o.PA / o.cA;
-    /* turning point (A, 0): Sigma = 0, D = G (k - G) h^2 */
-    G = (o.cA - o.l) / (o.cA * o.cA);
-    DA = G * (o.k - G) * o.h2;
-    DelA = (o.cA - o.l - o.k * o.h2 * o.sA * o.sA) / P2;
-    if (!(DA > 0.0) || !(DelA >= 0.0) || !(o.k - DelA >= 0.0))
-        return WHEELSET_EDOMAIN;
-    marg[0] = DelA < o.k - DelA ? DelA : o.k - DelA;
-    /* the integrand at eps = 0, its limit: with F = 1 - cos theta ~
-     * sin(A - psi) sin(A + psi) Q, A - psi ~ A eps^2/2 and
-     * Q = h^2 bracket(psi = A) (see wheelset_period),
-     * f(0) = A cos A D_A/(W_A sqrt(A sin 2A Q)) */
-    Q = o.h2 * (o.k * o.WA / (2.0 * P2 * o.PA)
-                + o.l * o.B * o.WA / ((o.h2 + P2) * 2.0 * P2 * o.PA)
-                - 1.0 / (o.cA * o.cA * o.cA * o.cA * 2.0 * o.WA * o.WA));
-    f0 = A * o.cA * DA / (o.WA * sqrt(2.0 * A * o.sA * o.cA * Q));
-    if (!(Q > 0.0) || !ws_finite(f0) || !(f0 > 0.0))
-        return WHEELSET_EDOMAIN;
-    /* top point (0, theta_top): where the apex/base conditions bind */
-    rc = ws_orbit_point(&o, 1.0, 0.0, o.sA * o.sA, &rate, &margin);
+    smp->f0 = f0;
+    /* top point (0, theta_top): psi = 0, x = A/2 */
+    rc = ws_orbit_point(o, 0.0, 0.5 * A, &g, &margin);
     if (rc != WHEELSET_OK)
         return rc;
     if (!(margin >= 0.0))
         return WHEELSET_EDOMAIN;
     marg[WS_NSAMPLE] = margin;
-    ftop = A / rate;
-    if (!ws_finite(ftop))
-        return WHEELSET_EDOMAIN;
-    ends = 0.5 * (f0 + ftop);
-    /* trapezoidal rule on [0, pi/2] with 8 intervals, and its 4-interval
-     * subset */
-    N = WS_NSAMPLE;
-    step = 0.5 * WS_PI / (double)N;
-    sum = 0.0;
-    sum4 = 0.0;
-    for (j = 1; j < N; j++) {
-        rc = ws_orbit_node3(&o, ws_nodes[j - 1][0], ws_nodes[j - 1][1], ws_nodes[j - 1][2], &f,
-                            &margin);
+    smp->ftop = g;
+    for (j = 1; j < WS_NSAMPLE; j++) {
+        rc = ws_orbit_node3(o, ws_nodes[j - 1][0], ws_nodes[j - 1][1], ws_nodes[j - 1][2],
+                            &smp->f[j - 1], &margin);
         if (rc != WHEELSET_OK)
             return rc;
         if (!(margin >= 0.0))
             return WHEELSET_EDOMAIN;
         marg[j] = margin;
-        sum += f;
-        if (j % 2 == 0)
-            sum4 += f;
     }
-    /* the margins between the samples */
-    rc = ws_refine_margin(&o, marg, step);
+    return ws_refine_margin(o, marg, 0.5 * WS_PI / (double)WS_NSAMPLE);
+}
+
+/* One Gauss-Kronrod 7-15 panel [a, b] of the integrand in the variable t:
+ * eps = lam sinh t (lam > 0) or eps = t (lam = 0); *res = the Kronrod sum,
+ * *err = |Kronrod - Gauss|. */
+static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double *res, double *err,
+                   long *nodes)
+{
+    double c = 0.5 * (a + b), hw = 0.5 * (b - a), rk = 0.0, rg = 0.0;
+    int j, s, rc;
+    for (j = 0; j < 8; j++) {
+        for (s = (j == 7 ? 1 : 0); s < 2; s++) {
+            double t = j == 7 ? c : (s == 0 ? c - hw * ws_xgk[j] : c + hw * ws_xgk[j]);
+            double eps = lam > 0.0 ? lam * sinh(t) : t;
+            double jac = lam > 0.0 ? lam * cosh(t) : 1.0;
+            double f;
+            rc = ws_orbit_node(o, eps, &f, NULL);
+            if (rc != WHEELSET_OK)
+                return rc;
+            f *= jac;
+            rk += ws_wgk[j] * f;
+            if (j % 2 == 1)
+                rg += ws_wg[j / 2] * f;
+            else if (j == 7)
+                rg += ws_wg[3] * f;
+            ++*nodes;
+        }
+    }
+    *res = rk * hw;
+    *err = fabs(rk - rg) * hw;
+    return WHEELSET_OK;
+}
+
+/*
+ * Adaptive Gauss-Kronrod 7-15 of the period integrand over eps in
+ * [0, pi/2], in t with eps = lam sinh t when lam > 0 (the sinh transformation
+ * for an integrand with a near singularity at distance ~lam from eps = 0: it
+ * moves to distance pi/2 from the real t axis), else in eps itself.  Starts
+ * with WS_GK_START equal panels and bisects the panel of largest
+ * |Kronrod - Gauss| until the sum of those is below WS_GK_TOL of the result
+ * (the Kronrod sum's own error is then far smaller, degree 23 against 13),
+ * at most WS_GK_PANELS panels (15 nodes each): ENOCONV beyond.
+ */
+static int ws_period_gk(const ws_orbit *o, double lam, double *I, long *nodes)
+{
+    double pa[WS_GK_PANELS], pb[WS_GK_PANELS], pr[WS_GK_PANELS], pe[WS_GK_PANELS];
+    double top = lam > 0.0 ? asinh(0.5 * WS_PI / lam) : 0.5 * WS_PI, tot, etot;
+    int np = WS_GK_START, i, worst, rc;
+    for (i = 0; i < np; i++) {
+        pa[i] = top * (double)i / (double)np;
+        pb[i] = i + 1 == np ? top : top * (double)(i + 1) / (double)np;
+        rc = ws_gk15(o, lam, pa[i], pb[i], &pr[i], &pe[i], nodes);
+        if (rc != WHEELSET_OK)
+            return rc;
+    }
+    for (;;) {
+        tot = 0.0;
+        etot = 0.0;
+        worst = 0;
+        for (i = 0; i < np; i++) {
+            tot += pr[i];
+            etot += pe[i];
+            if (pe[i] > pe[worst])
+                worst = i;
+        }
+        if (etot <= WS_GK_TOL * tot)
+            break;
+        if (np == WS_GK_PANELS)
+            return WHEELSET_ENOCONV;
+        {
+            double mid = 0.5 * (pa[worst] + pb[worst]);
+            pa[np] = mid;
+            pb[np] = pb[worst];
+            pb[worst] = mid;
+            rc = ws_gk15(o, lam, pa[worst], pb[worst], &pr[worst], &pe[worst], nodes);
+            if (rc == WHEELSET_OK)
+                rc = ws_gk15(o, lam, pa[np], pb[np], &pr[np], &pe[np], nodes);
+            if (rc != WHEELSET_OK)
+                return rc;
+            np++;
+        }
+    }
+    if (!ws_finite(tot) || !(tot > 0.0))
+        return WHEELSET_EDOMAIN;
+    *I = tot;
+    return WHEELSET_OK;
+}
+
+/*
+ * |V| T of the orbit through (A, 0), A > 0 (a function of h, k, l only), and
+ * the number of integrand nodes used.  EDOMAIN when the orbit is not closed
+ * inside the physical region (ws_orbit_physical, the predicate of
+ * wheelset_max_amplitude), ENOCONV when the quadrature does not settle
+ * (not seen below A_max; see wheelset_period).
+ */
+static int ws_period_scaled(const wheelset_model *m, double A, double *VT, long *nodes)
+{
+    ws_orbit o;
+    ws_orbit_dd dd;
+    ws_samples smp;
+    double sum, sum4, Mold, Mnew, step, f, ends, rho, lam, lamt, I;
+    long N, j, t, count = WS_NSAMPLE + 1;
+    int rc = ws_orbit_physical(m, A, &o, &dd, &smp);
     if (rc != WHEELSET_OK)
         return rc;
+    /* n(cos psi) falls from k - 1 + l at the top to n(cos A) at the turning
+     * point, roughly like rho + (1 - rho) sin^2 eps (rho = n(cos A)/(k - 1 +
+     * l)): a near singularity at eps ~ +-i lam, lam = sqrt(rho/(1 - rho)),
+     * near the saddle. */
+    rho = o.nA < o.kl ? o.nA / o.kl : 1.0;
+    lam = rho < 1.0 ? sqrt(rho / (1.0 - rho)) : 1.0;
+    /* near tangency W^2 ~ W(A)^2 + h^2 A tan A eps^2/cos^2 A: a near
+     * singularity at eps ~ +-i W(A) cos A/(h sqrt(A tan A)), where the
+     * period grows like log(1/W(A)) */
+    lamt = o.WA * o.cA / (o.h * sqrt(A * (o.sA / o.cA)));
+    if (lamt < lam)
+        lam = lamt;
+    if (lam < WS_SINH_LAMBDA) {
+        rc = ws_period_gk(&o, lam, &I, &count);
+        if (rc != WHEELSET_OK)
+            return rc;
+        *VT = 4.0 * I;
+        if (nodes)
+            *nodes = count;
+        return WHEELSET_OK;
+    }
+    /* trapezoidal rule on [0, pi/2] with 8 intervals, and its 4-interval
+     * subset */
+    ends = 0.5 * (smp.f0 + smp.ftop);
+    N = WS_NSAMPLE;
+    step = 0.5 * WS_PI / (double)N;
+    sum = 0.0;
+    sum4 = 0.0;
+    for (j = 1; j < N; j++) {
+        sum += smp.f[j - 1];
+        if (j % 2 == 0)
+            sum4 += smp.f[j - 1];
+    }
     Mold = 2.0 * step * (ends + sum4);
     Mnew = step * (ends + sum);
     /* halve the intervals (the old nodes are reused) until two sums agree */
@@ -358,21 +777,27 @@ static int ws_period_scaled(const wheelset_model *m, double A, double *VT, long 
     while (!(fabs(Mnew - Mold) <= WS_QUAD_TOL * Mnew)) {
         long N2 = 2 * N;
         double step2 = 0.5 * WS_PI / (double)N2;
-        if (N2 > WS_QUAD_NMAX)
-            return WHEELSET_ENOCONV;
+        if (N2 > WS_QUAD_NMAX) {
+            /* not settled: the adaptive rule, in eps itself */
+            rc = ws_period_gk(&o, 0.0, &I, &count);
+            if (rc != WHEELSET_OK)
+                return rc;
+            *VT = 4.0 * I;
+            if (nodes)
+                *nodes = count;
+            return WHEELSET_OK;
+        }
         for (j = 1; j < N2; j += 2) {
             if (t < WS_NTABLE) {
-                rc = ws_orbit_node3(&o, ws_nodes[t][0], ws_nodes[t][1], ws_nodes[t][2], &f,
-                                    &margin);
+                rc = ws_orbit_node3(&o, ws_nodes[t][0], ws_nodes[t][1], ws_nodes[t][2], &f, NULL);
                 t++;
             } else {
-                rc = ws_orbit_node(&o, (double)j * step2, &f, &margin);
+                rc = ws_orbit_node(&o, (double)j * step2, &f, NULL);
             }
             if (rc != WHEELSET_OK)
                 return rc;
-            if (!(margin >= 0.0))
-                return WHEELSET_EDOMAIN;
             sum += f;
+            count++;
         }
         Mold = Mnew;
         Mnew = step2 * (ends + sum);
@@ -380,14 +805,14 @@ static int ws_period_scaled(const wheelset_model *m, double A, double *VT, long 
     }
     *VT = 4.0 * Mnew;
     if (nodes)
-        *nodes = N;
+        *nodes = count;
     return WHEELSET_OK;
 }
 
 /* |V| T at A = 0: 2 pi h (1 - l) sqrt(k - 1 + l) (= |V| 2 pi/omega). */
 static double ws_period_scaled0(const wheelset_model *m)
 {
-    return 2.0 * WS_PI * m->h * (1.0 - m->l) * sqrt(m->k - 1.0 + m->l);
+    return 2.0 * WS_PI * m->h * (1.0 - m->l) * sqrt(ws_kl(m));
 }
 
 /* |V| T for any finite A (negative A: the orbit of |A|). */
@@ -405,52 +830,46 @@ static int ws_period_any(const wheelset_model *m, double A, double *VT)
  * Method: by both reversing symmetries T = 4 x (time from (A, 0) to the theta
  * axis).  With psi = A cos(eps),
  *   T = 4 int_0^{pi/2} A sin(eps)/(sin theta(psi) S(psi, theta(psi))) d eps,
- * theta(psi) in (0, pi/2) on the level set I(psi, theta) = I(A, 0).  From the
- * invariant, with P = cos psi W = sqrt(1 - B sin^2 psi), sigma = sin(A - psi)
- * sin(A + psi) = sin^2 A - sin^2 psi, A - psi = 2 A sin^2(eps/2),
- * A + psi = 2 A cos^2(eps/2), P(psi) - P(A) = B sigma/(P(psi) + P(A)),
- * W(psi) - W(A) = h^2 sigma/(cos^2 A cos^2 psi (W(psi) + W(A))),
- * q = h (P(psi) - P(A))/(h^2 + P(psi) P(A)) (atan of a difference):
- *   1 - cos theta = sigma h^2 [k W/(Sp PP) + l B W/((h^2 + PP) Sp PP)
- *                   - 1/(cos^2 A cos^2 psi Sw W(A))] + (l W/h)(q - atan q),
- * Sp = P(psi) + P(A), PP = P(psi) P(A), Sw = W(psi) + W(A), W = W(psi); the
- * bracket tends to (k - 1 + l)/2 as A -> 0, so there is no cancellation
- * beyond the factor (k + l)/(k - 1 + l); q - atan q by its series for small q.
- * sin theta = sqrt((1 - cos theta)(1 + cos theta)), S = |V| W/(cos psi D).
- * Every sine and cosine difference is formed directly (sin(A + psi) =
- * sin A cos psi + cos A sin psi, A - psi from sin^2(eps/2)); the node
- * trigonometry of the first 64 intervals is tabulated.
+ * theta(psi) in (0, pi/2) on the level set I(psi, theta) = I(A, 0).
+ * The orbit (ws_orbit_point): 1 - cos theta from the invariant as a sum of
+ * directly formed differences between psi and A, with k = (k - 1 + l) +
+ * (1 - l) substituted so that the bracket has no term larger than the
+ * geometry makes it; where its terms still cancel by more than 32 ulp (near
+ * the saddle, k and l near 1/2, near tangency) from the integral of the
+ * linear ODE d cos(theta)/d psi = Z2 instead (ws_orbit_F_quad: positive
+ * terms only).  G and k - G from n(c) = k c^2 - c + l formed directly (from
+ * n(cos A) near the saddle).  Every sine and cosine difference is formed
+ * directly (sin(A + psi) = sin A cos psi + cos A sin psi, A - psi from
+ * sin^2(eps/2), 1 - cos x = 2 sin^2(x/2)); the node trigonometry of the
+ * first 64 intervals is tabulated.
  * Quadrature: the integrand is an analytic, even, pi-periodic function of
- * eps (a function of cos eps), so the trapezoidal rule on [0, pi/2] (the
- * rule of the periodic continuation) converges geometrically.  The end
- * values are the top point psi = 0 and the limit at eps = 0,
- * f(0) = A cos A D(A, 0)/(W(A) sqrt(A sin 2A Q)), Q = h^2 x bracket at
- * psi = A.  N = 8 intervals first, then N doubles (old nodes reused) until
- * the sums for N/2 and N agree to 1e-9 relative; the error of the finer sum
- * is then about the square of that difference.  On 3000 random models
- * (h in [0.01, 2], l in [0, 0.95], k - 1 + l in [0.01, 10], 25 amplitudes
- * each up to A_max) N = 8 (9 integrand values) sufficed in 95% of the
- * cases, N = 16 in 4.7%, never more than 64; the test sets need 8 for
- * A <= 0.9 A_max and at most 16 up to A_max.
- * Domain: the apex and base-circle margins (k - Delta - |Sigma|,
- * Delta - |Sigma|, chi of wheelset_contact_solve) are checked at the
- * turning point (A, 0), the top (0, theta_top), every node, and, by
- * golden-section search, around the smallest of the first nine samples
- * (see ws_refine_margin); closure by A < psi_s (the saddles) and
- * |h tan A| < 1.  This predicate defines wheelset_max_amplitude.
+ * eps, so the trapezoidal rule on [0, pi/2] converges geometrically: N = 8
+ * intervals first (the predicate's samples, reused), then N doubles until
+ * the sums for N/2 and N agree to 1e-9 relative (the error of the finer sum
+ * is then about the square of that), at most 128 intervals.  The end value
+ * at eps = 0 is the limit h cos A G(A) sqrt(n(cos A) A/sin A).  Near the
+ * separatrix (n(cos A) << k - 1 + l) and near tangency (W(A) small) the
+ * integrand has a near singularity at eps ~ +-i lam (see ws_period_scaled):
+ * for lam < 0.25 the sinh transformation eps = lam sinh t and adaptive
+ * Gauss-Kronrod 7-15 in t (at most 32 panels) take over; so do they, in eps,
+ * when the trapezoidal sums have not settled by 128 intervals.
+ * Domain: ws_orbit_physical, the predicate that defines
+ * wheelset_max_amplitude (closure by n(c) > 0 on [cos A, 1], tangency, the
+ * apex and base-circle margins at the turning point, the top, 7 nodes and by
+ * golden-section search around the smallest; apex margins within 5e-13 of
+ * their terms are recomputed in double-double).
+ * Work: at most 52 orbit points for the predicate, 120 more for the
+ * trapezoidal rule and 480 for Gauss-Kronrod: 652; each point is one closed
+ * form or one Gauss-Legendre sum of at most 64 x 8 terms.
  * Special cases: A < 0 gives the same orbit as |A| (T even in A); |A| < 1e-20
  * gives 2 pi/omega; V < 0 runs the orbit backwards (same T, |V| is used);
  * V = 0: EDOMAIN (no motion, infinite period).  EDOMAIN also when |A| exceeds
  * wheelset_max_amplitude or T overflows; EINVAL for NULL, non-finite A or a
- * non-physical model; ENOCONV if more than 65536 intervals would be needed
- * (not seen).
- * Accuracy: against 40-digit mpmath quadrature of the ERRATA integral
- * (naive formula), <= 5e-16 relative on the three test sets for A from
- * 2e-7 to A_max, <= 1.5e-14 on 40 random models (the worst where
- * (k + l)/(k - 1 + l) is large); against the return time of a test-local
- * RK4 integration of X (20000 steps per period), <= 5e-13 (RK4's error).
- * Cost: about 0.55 us per call (9 integrand values), 110-250 times less than
- * one orbit of wheelset_rk45 at rtol = atol = 1e-12 on the test sets.
+ * non-physical model; ENOCONV if the Gauss-Kronrod rule needs more than 32
+ * panels (not seen).
+ * Accuracy: see the header and docs/PERFORMANCE.md (tests/test_period_ref.c:
+ * an independent mpmath reference at 100 and 200 digits on random models of
+ * the whole box; tests/test_edges.c: the issue-11 reproductions).
  */
 int wheelset_period(const wheelset_model *m, double A, double *T)
 {
@@ -496,58 +915,59 @@ int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda)
 }
 
 /*
- * Method: the orbit through (A, 0) is closed inside the domain for
- * A < psi_s (the saddles (psi_3,4, 0), when they exist: on theta = 0 the
- * invariant decreases strictly from the origin to the saddle, so the level
- * set reaches psi = 0 and stays inside the separatrix) and |h tan A| < 1;
- * it is physical when the apex and base-circle margins are >= 0 along it.
- * The predicate of wheelset_period (margins at (A, 0), (0, theta_top), the
- * quadrature nodes and a golden-section search around the smallest sample)
- * is bisected on [0, min(psi_s, atan(1/h))] down to adjacent doubles, so
- * wheelset_period(A_max) succeeds and the next double above fails.  The
- * result depends on h, k, l only (not on V).
+ * Method: the largest A for which ws_orbit_physical holds (the orbit through
+ * (A, 0) closed inside the separatrix and tangency, apex and base-circle
+ * margins >= 0 along it), by bisection on [0, atan(1/h)] over the bit
+ * patterns of the doubles (positive doubles are ordered as their bits), so
+ * at most 63 steps reach adjacent doubles: wheelset_period(A_max) succeeds
+ * and the next double above fails.  The result depends on h, k, l only.
+ * Where the binding margin is within rounding of zero along the whole orbit
+ * (near the separatrix with small l: for l = 0 the apex curve is the
+ * separatrix, so then A_max is the saddle psi_s = acos((1 + sqrt(1 - 4kl))/(2k))
+ * itself, and the apex check is implied by closure), the apex margins are
+ * recomputed in double-double (ws_apex_margin_dd), which keeps A_max within a
+ * few ulp of the boundary instead of ~eps/sqrt(l) relative.
  * On the test sets the binding point is the top of the orbit (0, theta_top):
  * the apex condition for (h, k, l) = (0.5, 1.36, 0.1) (A_max = 0.71228 rad,
  * below psi_s = 0.90725) and (0.5, 1.36, 0.2) (A_max = 0.73706), the
  * base-circle condition for the real wheelset (R, alpha, r, d) = (0.46 m,
  * atan(1/40), 0.3 m, 0.75 m) (A_max = 0.20228 rad).  For steep cones
  * (h > ~1) the margin can dip between the ends; the search finds it.
- * Accuracy: the three A_max agree with a 40-digit bisection (400 points per
- * orbit) to 3e-16; on 3000 random models the orbit at A_max (1 - 1e-7) is
- * physical at 400 points checked with wheelset_domain.  Cost: about 55
- * bisection steps, most rejected at the top point.
+ * Elsewhere the base-circle condition can bind at the turning point close
+ * to tangency, where the period grows like log(1/W(A)).
+ * Accuracy: tests/test_edges.c and tests/test_period_ref.c (independent
+ * high-precision boundaries).  Work: at most 63 x 52 orbit points.
  * Special cases: EDOMAIN if no positive amplitude qualifies (not seen for a
  * physical model: the origin is inside the physical region).
  * Errors: EINVAL for NULL or a non-physical model.
  */
 int wheelset_max_amplitude(const wheelset_model *m, double *A_max)
 {
-    double ps[2], lo, hi, mid, VT;
-    int cnt = 0, it;
+    union { double d; uint64_t u; } lo, hi, mid;
+    ws_orbit o;
+    ws_orbit_dd dd;
+    ws_samples smp;
     if (wheelset_model_check(m) != WHEELSET_OK || !A_max)
         return WHEELSET_EINVAL;
-    if (wheelset_saddles(m, ps, &cnt) != WHEELSET_OK)
-        return WHEELSET_EINVAL;
-    hi = cnt == 2 ? ps[1] : WS_PI_2;
-    if (hi > atan2(1.0, m->h))
-        hi = atan2(1.0, m->h); /* tangency |h tan A| < 1, no overflow of 1/h */
-    lo = 0.0;
-    if (ws_period_scaled(m, hi, &VT, NULL) == WHEELSET_OK) {
-        lo = hi; /* not reached for a physical model: kept for safety */
+    /* tangency |h tan A| < 1 bounds A (no overflow of 1/h) */
+    hi.d = atan2(1.0, m->h);
+    lo.d = 0.0;
+    if (ws_orbit_physical(m, hi.d, &o, &dd, &smp) == WHEELSET_OK) {
+        lo.d = hi.d; /* not reached for a physical model: kept for safety */
     } else {
-        for (it = 0; it < 2000; it++) {
-            mid = lo + 0.5 * (hi - lo);
-            if (!(mid > lo) || !(mid < hi))
-                break;
-            if (mid < WS_TINY_AMPLITUDE || ws_period_scaled(m, mid, &VT, NULL) == WHEELSET_OK)
-                lo = mid;
+        /* bisection on the bit patterns: positive doubles are ordered as
+         * their representations, so at most 63 steps reach adjacent doubles */
+        while (hi.u - lo.u > 1u) {
+            mid.u = lo.u + (hi.u - lo.u) / 2u;
+            if (mid.d < WS_TINY_AMPLITUDE || ws_orbit_physical(m, mid.d, &o, &dd, &smp) == WHEELSET_OK)
+                lo.u = mid.u;
             else
-                hi = mid;
+                hi.u = mid.u;
         }
     }
-    if (!(lo > 0.0))
+    if (!(lo.d > 0.0))
         return WHEELSET_EDOMAIN;
-    *A_max = lo;
+    *A_max = lo.d;
     return WHEELSET_OK;
 }
 
@@ -559,6 +979,8 @@ int wheelset_max_amplitude(const wheelset_model *m, double *A_max)
  * N = (1 + h^2)(cos theta - l) - k h^2 ((2.3.38) at psi = 0).  Hence
  * (r_l - r_r)/(2 y) = h/N(theta) exactly, and as y -> 0
  *   gamma_e = h/((1 + h^2)(1 - l) - k h^2) = h d/((1 + h^2) d-hat - R h).
+ * The denominator is formed as (1 - l) - h^2 (k - 1 + l), which does not
+ * cancel when k h^2 and (1 + h^2)(1 - l) are both large and close.
  * Special cases: negative when R h > (1 + h^2) d-hat (the centre moves
  * against the radius difference); EDOMAIN when the denominator vanishes.
  * Errors: EINVAL as wheelset_model_from_geometry.
@@ -571,7 +993,7 @@ int wheelset_equivalent_conicity(const wheelset_geometry *g, double *gamma_e)
     double den, v;
     if (!gamma_e || wheelset_model_from_geometry(g, &m) != WHEELSET_OK)
         return WHEELSET_EINVAL;
-    den = (1.0 + m.h * m.h) * (1.0 - m.l) - m.k * m.h * m.h;
+    den = (1.0 - m.l) - m.h * m.h * ws_kl(&m); /* = (1 + h^2)(1 - l) - k h^2 */
     if (den == 0.0)
         return WHEELSET_EDOMAIN;
     v = m.h / den;
@@ -602,7 +1024,7 @@ int wheelset_kinematic_conicity(const wheelset_geometry *g, double A, double *ga
     if (rc != WHEELSET_OK)
         return rc;
     r = 2.0 * WS_PI * m.h / VT;
-    v = m.h * (1.0 - m.l) * (m.k - 1.0 + m.l) * r * r;
+    v = m.h * (1.0 - m.l) * ws_kl(&m) * r * r;
     if (!ws_finite(v) || !(v > 0.0))
         return WHEELSET_EDOMAIN;
     *gamma_kin = v;

@@ -117,7 +117,9 @@ static const struct { int set; double A, T; } ref[] = {
     { 2, 0.19216857437917506, 0.75976297698366912294 },
     { 2, 0.20025988277408768, 0.7602168338491422319 },
     { 2, 0.20208042716294303, 0.76032166718445927974 },
-    { 2, 0.20228270987281585, 0.76033337707095270663 },
+    /* at the reference A_max (0.20228270987281584) less 2 ulp: T moves by
+     * ~1e-18 relative per ulp there, far below the tolerance */
+    { 2, 0.20228270987281579, 0.76033337707095270663 },
 };
 
 /* A_max of the three sets: bisection in 40 digits on the orbit's apex/base
