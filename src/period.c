@@ -21,9 +21,13 @@
 /* Nodes with tabulated trigonometry: those of the sums with 8 ... 64
  * intervals. */
 #define WS_NTABLE 63
-/* Golden-section steps of the margin refinement: the bracket of width
- * pi/8 shrinks to 1e-9 rad. */
-#define WS_GOLDEN_STEPS 42
+/* Brent's minimisation of the margins: relative location tolerance
+ * (about sqrt(DBL_EPSILON)) and the bound on its evaluations. */
+#define WS_MIN_TOL 1.5e-8
+#define WS_MIN_ITER 60
+/* Probes of the dip beside the turning point: eps = step 4^-j, j <= 15
+ * (down to 1e-9 step). */
+#define WS_CUSP_PROBES 15
 /* Below this lam (the distance of the integrand's near singularity from
  * eps = 0) the period uses the sinh-transformed Gauss-Kronrod rule: the
  * trapezoidal rule would need about 9/lam intervals. */
@@ -32,15 +36,15 @@
  * the relative bound on the sum of |Kronrod - Gauss|. */
 #define WS_GK_START 4
 #define WS_GK_PANELS 32
-#define WS_GK_TOL 1e-10
+#define WS_GK_TOL 1e-9
 /* The closed form of 1 - cos theta on the orbit is used while the sum of
  * the magnitudes of its bracket's terms is at most this many times the
  * bracket (its rounding error, in ulp); beyond, the integral form. */
 #define WS_BETA_COND 32.0
-/* An apex margin below this fraction of its two terms (k - Delta, Sigma)
- * is recomputed in double-double (ws_apex_margin_dd): the double margin's
+/* A margin below this fraction of its two terms (k - Delta or Delta, and
+ * Sigma) is recomputed in double-double (ws_margins_dd): the double margin's
  * error is below ~1e-14 of them (1 - cos theta within WS_BETA_COND ulp). */
-#define WS_APEX_DD 5e-13
+#define WS_MARGIN_DD 5e-13
 
 /* cos eps, sin eps, sin^2(eps/2) of the interior trapezoidal nodes eps on
  * [0, pi/2], in the order they are used: k pi/16 (k = 1..7), then the new
@@ -126,7 +130,7 @@ static const double ws_wgk[8] = { 0.022935322010529225, 0.063092092629978553, 0.
 static const double ws_wg[4] = { 0.12948496616886969, 0.27970539148927667, 0.38183005050511894,
                                  0.41795918367346939 };
 
-/* Gauss-Legendre 4 and 8 on [-1, 1]: nonnegative nodes and their weights
+/* Gauss-Legendre 4, 8 and 16 on [-1, 1]: nonnegative nodes and their weights
  * (30-digit mpmath, Legendre roots by Newton). */
 static const double ws_x4[2] = { 0.86113631159405258, 0.33998104358485626 };
 static const double ws_w4[2] = { 0.34785484513745386, 0.65214515486254614 };
@@ -134,6 +138,12 @@ static const double ws_x8[4] = { 0.96028985649753623, 0.79666647741362674, 0.525
                                  0.1834346424956498 };
 static const double ws_w8[4] = { 0.10122853629037626, 0.22238103445337447, 0.31370664587788729,
                                  0.36268378337836198 };
+static const double ws_x16[8] = { 0.98940093499164993, 0.94457502307323258, 0.86563120238783174,
+                                  0.75540440835500303, 0.61787624440264375, 0.45801677765722739,
+                                  0.28160355077925891, 0.09501250983763744 };
+static const double ws_w16[8] = { 0.027152459411754095, 0.062253523938647893, 0.095158511682492785,
+                                  0.12462897125553387,  0.14959598881657673,  0.16915651939500254,
+                                  0.18260341504492359,  0.1894506104550685 };
 
 /* The orbit through (A, 0), 0 < A < pi/2, and the values at its turning
  * point, every difference formed directly (see wheelset_period). */
@@ -148,7 +158,7 @@ typedef struct ws_orbit {
     struct ws_orbit_dd *dd; /* the turning point in double-double, on demand */
 } ws_orbit;
 
-/* The orbit's turning-point values in double-double (ws_apex_margin_dd),
+/* The orbit's turning-point values in double-double (ws_margins_dd),
  * filled on first use. */
 typedef struct ws_orbit_dd {
     int ready;
@@ -220,6 +230,15 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
     o->uA = ws_one_minus_cos(A);
     ahs = o->h * o->sA;
     o->P2A = (o->cA - ahs) * (o->cA + ahs);
+    if (o->P2A > 0.0 && o->cA - ahs < 1e-3 * o->cA) {
+        /* near tangency cos A - h sin A cancels: the rounding of cos A and
+         * sin A would be amplified, and the period depends on log W(A) */
+        ws_dd s, u, c;
+        ws_dd_sin_omc(A, &s, &u);
+        c = ws_dd_sub(ws_dd_make(1.0, 0.0), u);
+        s = ws_dd_mul_d(s, o->h);
+        o->P2A = ws_dd_mul(ws_dd_sub(c, s), ws_dd_add(c, s)).hi;
+    }
     if (!(o->P2A > 0.0) || !(o->cA > 0.0))
         return WHEELSET_EDOMAIN;
     o->PA = sqrt(o->P2A);
@@ -255,21 +274,23 @@ static double ws_orbit_n(const ws_orbit *o, double u, double cc)
  *   = W(psi) h^2 int_{log P(A)}^{log P(psi)} n(c)/((P^2 + h^2) P) ds,
  * whose integrand is analytic in the strip |Im s| < pi/2 (its only
  * singularities are P^2 = -h^2), however close P(A) comes to 0 (tangency).
- * Gauss-Legendre: GL4 when the length L = log(P(psi)/P(A)) <= 0.01, else
- * GL8 on panels of length at most 0.4 d, d the distance of the interval from
- * the nearest singularity log h + i pi/2 (d >= pi/2; half-length/distance
- * <= 0.2 each: error below 1e-16), at most 64 panels (512 nodes; L <= 40,
- * P(A) >= 4e-18 when d = pi/2).  The offsets use
- * 2 x 8 expm1 per call, not per node.  Every node value is a product of positive factors and n (from
- * ws_orbit_n), with the differences formed directly: P - P(A) =
- * P(A) expm1(s - log P(A)), P(psi) - P = P expm1(log P(psi) - s),
- * c - cos A = (P^2 - P(A)^2)/(B (c + cos A)), 1 - c = (1 - cos psi) +
- * (P(psi)^2 - P^2)/(B (cos psi + c)).  dPp = P(psi) - P(A) and up =
- * 1 - cos psi are given.
+ * Gauss-Legendre: GL4 when the length L = log(P(psi)/P(A)) <= 0.01, GL16
+ * when L <= 1.2 d, else GL8 on panels of length at most 0.4 d, where d is
+ * the distance of the interval from the nearest singularity log h + i pi/2
+ * (d >= pi/2; half-length/distance <= 0.6 resp. 0.2: errors ~1e-18 resp.
+ * 1e-16 of the integrand),
+ * at most 64 panels (512 nodes; enough for L <= 40, P(A) >= 4e-18).  The
+ * offsets take at most 16 expm1 per call, not per node.  Every node value is a
+ * product of positive factors and n (from ws_orbit_n), with the differences
+ * formed directly: P - P(A) = P(A) expm1(s - log P(A)), P(psi) - P =
+ * P expm1(log P(psi) - s), c - cos A = (P^2 - P(A)^2)/(B (c + cos A)),
+ * 1 - c = (1 - cos psi) + (P(psi)^2 - P^2)/(B (cos psi + c)).  dPp =
+ * P(psi) - P(A) and up = 1 - cos psi are given.
  */
 static double ws_orbit_F_quad(const ws_orbit *o, double W, double cp, double up, double dPp)
 {
-    double Pp = o->PA + dPp, L = log1p(dPp / o->PA), pw, sum = 0.0, g[8], gm[8], E[64], M[64];
+    double Pp = o->PA + dPp, L = log1p(dPp / o->PA), pw, sum = 0.0, g[16], gm[16], E[64], M[64];
+    double invB = 1.0 / o->B;
     int m, j, i, npt;
     const double *x, *wt;
     if (L <= 0.01) {
@@ -286,12 +307,19 @@ static double ws_orbit_F_quad(const ws_orbit *o, double W, double cp, double up,
         else if (o->logh < lo)
             dre = lo - o->logh;
         dist = sqrt(dre * dre + 0.25 * WS_PI * WS_PI);
-        m = (int)ceil(L / (0.4 * dist));
-        if (m > 64)
-            m = 64; /* L > 40: P(A) < 4e-18, within an ulp of tangency */
-        npt = 4;
-        x = ws_x8;
-        wt = ws_w8;
+        if (L <= 1.2 * dist) {
+            m = 1; /* GL16, half-length/distance <= 0.6: error below 1e-17 */
+            npt = 8;
+            x = ws_x16;
+            wt = ws_w16;
+        } else {
+            m = (int)ceil(L / (0.4 * dist));
+            if (m > 64)
+                m = 64; /* L > 40: P(A) < 4e-18, within an ulp of tangency */
+            npt = 4;
+            x = ws_x8;
+            wt = ws_w8;
+        }
     }
     pw = L / (double)m; /* panel length in s */
     /* expm1 of a node's offset in its panel (from either end), and
@@ -300,8 +328,9 @@ static double ws_orbit_F_quad(const ws_orbit *o, double W, double cp, double up,
     for (i = 0; i < 2 * npt; i++) {
         double xi = i < npt ? -x[i] : x[i - npt];
         g[i] = expm1(0.5 * pw * (1.0 + xi));
-        gm[i] = expm1(0.5 * pw * (1.0 - xi));
     }
+    for (i = 0; i < 2 * npt; i++) /* the offset from the far end: the mirror node's */
+        gm[i] = g[i < npt ? i + npt : i - npt];
     E[0] = 1.0;
     M[0] = 0.0;
     if (m > 1) {
@@ -316,35 +345,37 @@ static double ws_orbit_F_quad(const ws_orbit *o, double W, double cp, double up,
             double dA = o->PA * (M[j] + E[j] * g[i]);                 /* P - P(A) */
             double P = o->PA + dA;
             double dp = P * (M[m - 1 - j] + E[m - 1 - j] * gm[i]);    /* P(psi) - P */
-            double c = sqrt((P * P + o->h2) / o->B);
-            double cc = dA * (P + o->PA) / (o->B * (c + o->cA)); /* c - cos A */
-            double u = up + dp * (Pp + P) / (o->B * (cp + c));  /* 1 - c */
-            sum += wt[i < npt ? i : i - npt] * ws_orbit_n(o, u, cc) / ((P * P + o->h2) * P);
+            double Q = P * P + o->h2; /* B c^2 */
+            double c = sqrt(Q * invB);
+            double d1 = c + o->cA, d2 = cp + c, d3 = Q * P;
+            double r = 1.0 / (d1 * d2 * d3); /* one division for three */
+            double cc = dA * (P + o->PA) * invB * (r * d2 * d3); /* c - cos A */
+            double u = up + dp * (Pp + P) * invB * (r * d1 * d3); /* 1 - c */
+            sum += wt[i < npt ? i : i - npt] * ws_orbit_n(o, u, cc) * (r * d1 * d2);
         }
     }
     return W * o->h2 * (0.5 * pw) * sum;
 }
 
 /*
- * The apex margin k - Delta - Sigma of the orbit point at psi (double
- * psi in [0, A]) in double-double, for points that lie on the apex curve to
- * more digits than double precision resolves.  That happens near the
- * separatrix when l is small: for l = 0 the apex curve is the separatrix
- * itself (the level set through the saddles; the test suite checks this at
- * 40 digits), so for small l > 0 the orbits near A_max follow the apex
- * curve to O(l) all along, and their top lies within ~sqrt(l) of it: a
- * double margin there is rounding, and A_max would be misplaced by up to
- * ~eps/sqrt(l) relative.  Same formulas as ws_orbit_point, every quantity
- * in double-double: sin and 1 - cos of psi and A (ws_dd_sin_omc), k - 1 + l
- * and h^2 exactly, q - atan q by ws_dd_x_minus_atan.  *ok = 0 (the double
- * value stands) only outside tangency.
+ * The apex and base margins (k - Delta - Sigma, Delta - Sigma) of the
+ * orbit point at psi (a double in [0, A]) in double-double, for points on
+ * the boundary of the physical region to more digits than double precision
+ * resolves: at A_max the binding margin is zero, and a double margin within
+ * a few ulp of its terms would misplace A_max by an ulp or two (base
+ * condition), or by up to ~eps/sqrt(l) relative near the separatrix with
+ * small l, where the whole orbit follows the apex curve to O(l) (for l = 0
+ * the apex curve is the separatrix itself; tests/test_edges.c checks it).
+ * Same formulas as ws_orbit_point, every quantity in double-double: sin and
+ * 1 - cos of psi and A (ws_dd_sin_omc), k - 1 + l, 1 - l, 1 - 2k and h^2
+ * exactly, q - atan q by ws_dd_x_minus_atan.  Returns 0 (the double values
+ * stand) only outside tangency.
  */
-static double ws_apex_margin_dd(const ws_orbit *o, double psi, int *ok)
+static int ws_margins_dd(const ws_orbit *o, double psi, double *mA, double *mB)
 {
     ws_orbit_dd *d = o->dd;
     ws_dd one = ws_dd_make(1.0, 0.0), s, c, sp, up, cp, sig, P2, P, W, Sp, PP, Sw, a, bma, amc;
-    ws_dd beta, q, F, n, X, Y;
-    *ok = 0;
+    ws_dd beta, q, F, n, X, Y, Gc2;
     if (!d->ready) {
         ws_dd_sin_omc(o->A, &s, &c);
         d->h2 = ws_two_prod(o->h, o->h);
@@ -356,7 +387,7 @@ static double ws_apex_margin_dd(const ws_orbit *o, double psi, int *ok)
         d->sA2 = ws_dd_mul(d->sA, d->sA);
         d->PA2 = ws_dd_sub(ws_dd_mul(d->cA, d->cA), ws_dd_mul(d->h2, d->sA2));
         if (!(d->PA2.hi > 0.0))
-            return 0.0;
+            return 0;
         d->PA = ws_dd_sqrt(d->PA2);
         d->WA = ws_dd_div(d->PA, d->cA);
         d->ready = 1;
@@ -366,7 +397,7 @@ static double ws_apex_margin_dd(const ws_orbit *o, double psi, int *ok)
     sig = ws_dd_sub(d->sA2, ws_dd_mul(sp, sp));
     P2 = ws_dd_sub(ws_dd_mul(cp, cp), ws_dd_mul(d->h2, ws_dd_mul(sp, sp)));
     if (!(P2.hi > 0.0) || !(sig.hi >= 0.0))
-        return 0.0;
+        return 0;
     P = ws_dd_sqrt(P2);
     W = ws_dd_div(P, cp);
     Sp = ws_dd_add(P, d->PA);
@@ -385,13 +416,24 @@ static double ws_apex_margin_dd(const ws_orbit *o, double psi, int *ok)
     F = ws_dd_add(ws_dd_mul(ws_dd_mul(sig, d->h2), beta),
                   ws_dd_mul(ws_dd_div_d(ws_dd_mul_d(W, o->l), o->h), ws_dd_x_minus_atan(q)));
     if (!(F.hi > 0.0) || !(F.hi < 1.0))
-        return 0.0;
+        return 0;
     /* n(cos psi) = e + (1 - cos psi)(1 - 2k + k (1 - cos psi)) */
-    n = ws_dd_add(d->e, ws_dd_mul(up, ws_dd_add(ws_dd_make(1.0 - 2.0 * o->k, 0.0), ws_dd_mul_d(up, o->k))));
+    /* n(cos psi) and cos^2 psi G = cos theta cos psi - l as in ws_n_of_u,
+     * ws_gc2 */
+    if (up.hi <= 0.5) {
+        n = ws_dd_add(d->e, ws_dd_mul(up, ws_dd_add(ws_two_sum(1.0, -2.0 * o->k), ws_dd_mul_d(up, o->k))));
+        Gc2 = ws_dd_sub(ws_dd_sub(ws_two_sum(1.0, -o->l), up), ws_dd_mul(cp, F));
+    } else {
+        n = ws_dd_add(ws_dd_mul(ws_dd_sub(ws_dd_mul_d(cp, o->k), one), cp), ws_dd_make(o->l, 0.0));
+        Gc2 = ws_dd_sub(ws_dd_mul(cp, ws_dd_sub(one, F)), ws_dd_make(o->l, 0.0));
+    }
     X = ws_dd_div(ws_dd_add(n, ws_dd_mul(cp, F)), P2);
     Y = ws_dd_div(ws_dd_sqrt(ws_dd_mul(F, ws_dd_sub(ws_dd_make(2.0, 0.0), F))), ws_dd_mul_d(W, o->h));
-    *ok = 1;
-    return ws_dd_sub(X, Y).hi;
+    *mA = ws_dd_sub(X, Y).hi;
+    /* Delta = (cos^2 psi G - k h^2 sin^2 psi)/P^2 */
+    *mB = ws_dd_sub(ws_dd_div(ws_dd_sub(Gc2, ws_dd_mul(ws_dd_mul_d(ws_dd_mul(sp, sp), o->k), d->h2)), P2),
+                    Y).hi;
+    return 1;
 }
 
 
@@ -425,7 +467,7 @@ static double ws_apex_margin_dd(const ws_orbit *o, double psi, int *ok)
  */
 static int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *margin)
 {
-    double cp, sp, up, sx, cx, sig, dc, ahs, P2, P, W, Sp, PP, Sw, a, bma, amc, beta, q, F;
+    double cp, sp, up, sx, cx, sig, dc, P2, P, W, Sp, PP, Sw, a, bma, amc, beta, q, F;
     double n, s2, st, kGc2, Gc2, D, Sig, mA, mB, v;
     cp = cos(psi);
     sp = sin(psi);
@@ -434,8 +476,7 @@ static int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, do
     cx = cos(x);
     sig = 2.0 * sx * cx * (o->sA * cp + o->cA * sp);
     dc = 2.0 * sin(o->A - x) * sx;
-    ahs = o->h * sp;
-    P2 = (cp - ahs) * (cp + ahs);
+    P2 = o->P2A + o->B * sig; /* P^2 = 1 - B sin^2 psi: P^2 - P(A)^2 = B sigma */
     if (!(P2 > 0.0) || !(cp > 0.0))
         return WHEELSET_EDOMAIN;
     P = sqrt(P2);
@@ -474,11 +515,13 @@ static int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, do
     Sig = st / (o->h * W);
     mB = (Gc2 - o->k * o->h2 * sp * sp) / P2 - Sig;
     mA = kGc2 / P2 - Sig;
-    if (o->apex && fabs(mA) <= WS_APEX_DD * (kGc2 / P2 + Sig)) {
-        int ok;
-        double v2 = ws_apex_margin_dd(o, psi, &ok);
-        if (ok)
-            mA = v2;
+    if ((o->apex && fabs(mA) <= WS_MARGIN_DD * (kGc2 / P2 + Sig))
+        || fabs(mB) <= WS_MARGIN_DD * (fabs(mB + Sig) + Sig)) {
+        double dA, dB; /* within rounding of zero: decide in double-double */
+        if (ws_margins_dd(o, psi, &dA, &dB)) {
+            mA = dA;
+            mB = dB;
+        }
     }
     *margin = o->apex && mA < mB ? mA : mB;
     return WHEELSET_OK;
@@ -505,74 +548,169 @@ static int ws_orbit_node(const ws_orbit *o, double eps, double *f, double *margi
     return ws_orbit_node3(o, cos(eps), sin(eps), sh * sh, f, margin);
 }
 
-/* Golden-section search for the smallest apex/base margin of the orbit for
- * eps in [a, b]: EDOMAIN as soon as a margin is negative. */
-static int ws_golden_margin(const ws_orbit *o, double a, double b)
+/* The orbit's margin at eps, for the minimiser: EDOMAIN propagates. */
+static int ws_margin_at(const ws_orbit *o, double eps, double *m)
 {
-    const double g = 0.38196601125010515; /* (3 - sqrt 5)/2 */
-    double x1, x2, f1, f2, dummy;
+    double dummy;
+    return ws_orbit_node(o, eps, &dummy, m);
+}
+
+/*
+ * Brent's minimisation (golden section with parabolic steps; Brent 1973,
+ * "Algorithms for minimization without derivatives", ch. 5) of the smallest
+ * apex/base margin of the orbit for eps in [a, b]: EDOMAIN as soon as a
+ * margin is negative, OK when the minimum is located to WS_MIN_TOL relative
+ * (the margin is then known to ~WS_MIN_TOL^2 of its curvature) and is >= 0,
+ * or earlier when the margin is clearly positive (the best value exceeds
+ * 4x its last improvement, after 3 steps).  At most WS_MIN_ITER evaluations;
+ * near A_max, where the minimum is ~0, the full location tolerance.
+ */
+static int ws_min_margin(const ws_orbit *o, double a, double b)
+{
+    const double cg = 0.38196601125010515; /* (3 - sqrt 5)/2 */
+    double x, w, v, fx, fw, fv, d = 0.0, e = 0.0, u, fu, xm, tol1, tol2, r, q, p, etemp;
     int it, rc;
-    x1 = a + g * (b - a);
-    x2 = b - g * (b - a);
-    rc = ws_orbit_node(o, x1, &dummy, &f1);
-    if (rc == WHEELSET_OK)
-        rc = ws_orbit_node(o, x2, &dummy, &f2);
-    for (it = 0; rc == WHEELSET_OK && it < WS_GOLDEN_STEPS; it++) {
-        if (!(f1 >= 0.0) || !(f2 >= 0.0))
-            return WHEELSET_EDOMAIN;
-        if (f1 < f2) {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = a + g * (b - a);
-            rc = ws_orbit_node(o, x1, &dummy, &f1);
-        } else {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = b - g * (b - a);
-            rc = ws_orbit_node(o, x2, &dummy, &f2);
-        }
-    }
+    x = w = v = a + cg * (b - a);
+    rc = ws_margin_at(o, x, &fx);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!(f1 >= 0.0) || !(f2 >= 0.0))
+    if (!(fx >= 0.0))
         return WHEELSET_EDOMAIN;
+    fw = fv = fx;
+    for (it = 0; it < WS_MIN_ITER; it++) {
+        xm = 0.5 * (a + b);
+        tol1 = WS_MIN_TOL * fabs(x) + 1e-300;
+        tol2 = 2.0 * tol1;
+        if (fabs(x - xm) <= tol2 - 0.5 * (b - a))
+            break;
+        if (fabs(e) > tol1) { /* try a parabola through x, w, v */
+            r = (x - w) * (fx - fv);
+            q = (x - v) * (fx - fw);
+            p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if (q > 0.0)
+                p = -p;
+            q = fabs(q);
+            etemp = e;
+            e = d;
+            if (fabs(p) >= fabs(0.5 * q * etemp) || p <= q * (a - x) || p >= q * (b - x)) {
+                e = x >= xm ? a - x : b - x;
+                d = cg * e;
+            } else {
+                d = p / q;
+                u = x + d;
+                if (u - a < tol2 || b - u < tol2)
+                    d = xm - x >= 0.0 ? tol1 : -tol1;
+            }
+        } else {
+            e = x >= xm ? a - x : b - x;
+            d = cg * e;
+        }
+        u = fabs(d) >= tol1 ? x + d : x + (d >= 0.0 ? tol1 : -tol1);
+        rc = ws_margin_at(o, u, &fu);
+        if (rc != WHEELSET_OK)
+            return rc;
+        if (!(fu >= 0.0))
+            return WHEELSET_EDOMAIN;
+        /* clearly positive: the improvements shrink at least geometrically
+         * (by 0.62 per golden step), so the rest of the descent is below 2x
+         * the last one; 4x of it still leaves the minimum positive */
+        if (fu < fx && fu > 4.0 * (fx - fu) && it >= 3)
+            return WHEELSET_OK;
+        if (fu <= fx) {
+            if (u >= x)
+                a = x;
+            else
+                b = x;
+            v = w;
+            fv = fw;
+            w = x;
+            fw = fx;
+            x = u;
+            fx = fu;
+        } else {
+            if (u < x)
+                a = u;
+            else
+                b = u;
+            if (fu <= fw || w == x) {
+                v = w;
+                fv = fw;
+                w = u;
+                fw = fu;
+            } else if (fu <= fv || v == x || v == w) {
+                v = u;
+                fv = fu;
+            }
+        }
+    }
     return WHEELSET_OK;
 }
 
 /*
  * The apex/base margins along the orbit between the samples marg[s] at
  * eps = s step, s = 0..8 (s = 0: the turning point (A, 0), s = 8: the top
- * (0, theta_top)).  Around the smallest sample the minimum is located by
- * golden-section search between its neighbours.  The ends are critical
- * points of the margin as a function of eps (it is even about eps = 0 and
- * eps = pi/2): when an end is the smallest sample, one probe at step/8 from
- * it tells a local minimum (done, the common case: one extra evaluation)
- * from a local maximum with a dip beside it (searched).
+ * (0, theta_top)).  Near the turning point theta changes sign with eps, so
+ * |Sigma| grows like |eps| and every margin falls linearly from its value
+ * at (A, 0) into a dip, whose width can be anything below step: it is found
+ * by WS_CUSP_PROBES geometric probes and minimised around the smallest.  Around the smallest
+ * of the other samples the minimum is located between its neighbours; the
+ * top is a critical point of the margin (even about eps = pi/2), so when it
+ * is the smallest sample one probe at step/8 from it tells a local minimum
+ * (done) from a local maximum with a dip beside it (searched).
  */
 static int ws_refine_margin(const ws_orbit *o, const double marg[WS_NSAMPLE + 1], double step)
 {
-    double probe, dummy, e;
-    int s, smin = 0, rc;
-    for (s = 1; s <= WS_NSAMPLE; s++)
+    double probe, e, pm[WS_CUSP_PROBES + 2], pe[WS_CUSP_PROBES + 2];
+    int s, smin = 1, rc, j, jmin = 0;
+    /* the dip beside the turning point: its location ~ (slope of |Sigma|)/
+     * (2 x curvature of the margin) can be at any scale, so probe eps =
+     * step 4^-j, j = 0..WS_CUSP_PROBES, and minimise around the smallest */
+    pe[0] = step;
+    pm[0] = marg[1];
+    for (j = 1; j <= WS_CUSP_PROBES; j++) {
+        pe[j] = 0.25 * pe[j - 1];
+        rc = ws_margin_at(o, pe[j], &pm[j]);
+        if (rc != WHEELSET_OK)
+            return rc;
+        if (!(pm[j] >= 0.0))
+            return WHEELSET_EDOMAIN;
+        if (pm[j] < pm[jmin])
+            jmin = j;
+        /* the margin is ~ M - s eps + c eps^2 there: one minimum, passed
+         * once two probes in a row rise towards eps = 0 */
+        if (j >= jmin + 2)
+            break;
+    }
+    pe[j < WS_CUSP_PROBES ? j + 1 : WS_CUSP_PROBES + 1] = 0.0;
+    if (jmin + 1 > j)
+        pe[jmin + 1] = 0.0;
+    rc = ws_min_margin(o, pe[jmin + 1], jmin == 0 ? step : pe[jmin - 1]);
+    if (rc != WHEELSET_OK)
+        return rc;
+    if (jmin == 0) {
+        rc = ws_min_margin(o, 0.25 * step, step);
+        if (rc != WHEELSET_OK)
+            return rc;
+    }
+    for (s = 2; s <= WS_NSAMPLE; s++)
         if (marg[s] < marg[smin])
             smin = s;
-    if (smin == 0 || smin == WS_NSAMPLE) {
-        e = smin == 0 ? 0.125 * step : 0.5 * WS_PI - 0.125 * step;
-        rc = ws_orbit_node(o, e, &dummy, &probe);
+    if (smin == 1)
+        return ws_min_margin(o, step, 2.0 * step); /* [0, step] is done */
+    if (smin == WS_NSAMPLE) {
+        e = 0.5 * WS_PI - 0.125 * step;
+        rc = ws_margin_at(o, e, &probe);
         if (rc != WHEELSET_OK)
             return rc;
         if (!(probe >= 0.0))
             return WHEELSET_EDOMAIN;
         if (probe >= marg[smin])
             return WHEELSET_OK;
-        if (smin == 0)
-            return ws_golden_margin(o, 0.0, step);
-        return ws_golden_margin(o, 0.5 * WS_PI - step, 0.5 * WS_PI);
+        return ws_min_margin(o, 0.5 * WS_PI - step, 0.5 * WS_PI);
     }
-    return ws_golden_margin(o, (double)(smin - 1) * step,
-                            smin + 1 == WS_NSAMPLE ? 0.5 * WS_PI : (double)(smin + 1) * step);
+    return ws_min_margin(o, (double)(smin - 1) * step,
+                         smin + 1 == WS_NSAMPLE ? 0.5 * WS_PI : (double)(smin + 1) * step);
 }
 
 /* The first trapezoidal sum's samples of an orbit: the ends f0 (the limit
@@ -586,11 +724,13 @@ typedef struct ws_samples {
  * The physical-orbit predicate that defines wheelset_max_amplitude: the
  * orbit through (A, 0) is closed (ws_orbit_setup), and the apex and base
  * margins are >= 0 at the turning point, the top, the 7 interior nodes of the
- * 8-interval trapezoidal rule and, by golden-section search, around the
+ * 8-interval trapezoidal rule and, by Brent's minimisation, near the
+ * turning point and around the
  * smallest of these 9 samples (ws_refine_margin).  At the turning point
  * (A, 0): Sigma = 0, k - Delta = n(cos A)/P(A)^2 > 0 (closure), and
  * Delta = ((1 - l) - (1 - cos A) - k h^2 sin^2 A)/P(A)^2.  Fills *smp for the
- * quadrature.  At most WS_NSAMPLE + 2 + WS_GOLDEN_STEPS orbit points.
+ * quadrature.  At most WS_NSAMPLE + 1 + WS_CUSP_PROBES + 3 (WS_MIN_ITER + 1) =
+ * 208 orbit points (typically about 50).
  */
 static int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd,
                              ws_samples *smp)
@@ -856,7 +996,8 @@ static int ws_period_any(const wheelset_model *m, double A, double *VT)
  * Domain: ws_orbit_physical, the predicate that defines
  * wheelset_max_amplitude (closure by n(c) > 0 on [cos A, 1], tangency, the
  * apex and base-circle margins at the turning point, the top, 7 nodes and by
- * golden-section search around the smallest; apex margins within 5e-13 of
+ * Brent's minimisation near the turning point and around the smallest;
+ * apex margins within 5e-13 of
  * their terms are recomputed in double-double).
  * Work: at most 52 orbit points for the predicate, 120 more for the
  * trapezoidal rule and 480 for Gauss-Kronrod: 652; each point is one closed
@@ -925,7 +1066,7 @@ int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda)
  * (near the separatrix with small l: for l = 0 the apex curve is the
  * separatrix, so then A_max is the saddle psi_s = acos((1 + sqrt(1 - 4kl))/(2k))
  * itself, and the apex check is implied by closure), the apex margins are
- * recomputed in double-double (ws_apex_margin_dd), which keeps A_max within a
+ * recomputed in double-double (ws_margins_dd), which keeps A_max within a
  * few ulp of the boundary instead of ~eps/sqrt(l) relative.
  * On the test sets the binding point is the top of the orbit (0, theta_top):
  * the apex condition for (h, k, l) = (0.5, 1.36, 0.1) (A_max = 0.71228 rad,
