@@ -32,3 +32,27 @@ endif
 
 check-rhs-linkage: $(RHS_LINK_BIN)
 	@for b in $(RHS_LINK_BIN); do $$b $${b##*/rhs_linkage-} || exit 1; done
+
+# make check-asan-regress: tests/test_regress_integrators.c (issue 11 items 5
+# and 6: damaged stepping states, built-in right-hand sides with the wrong n,
+# exact-length heap buffers) built together with the library sources under
+# AddressSanitizer + UBSan, so an out-of-bounds access in the library fails
+# `make check` itself (the whole suite runs under ASan in `make sanitize`).
+# SKIPPED when $(CC) cannot link an ASan program.
+ASAN_REGRESS := $(BUILD)/tests/asan/test_regress_integrators
+.PHONY: check-asan-regress
+CHECK_EXTRA += check-asan-regress
+
+$(ASAN_REGRESS): tests/test_regress_integrators.c $(LIB_SRC) $(LIB_HDR) include/wheelset.h \
+                 $(BUILD)/tests/documented_codes.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itests -I$(BUILD)/tests -std=c99 -O1 -g -fsanitize=address,undefined \
+	    -fno-sanitize-recover=all -fno-omit-frame-pointer $< $(LIB_SRC) -lcmocka -lm -o $@
+
+check-asan-regress:
+	@if [ -n "$(strip $(CFLAGS_EXTRA)$(LDFLAGS_EXTRA))" ]; then \
+	    echo "check-asan-regress: SKIPPED (CFLAGS_EXTRA/LDFLAGS_EXTRA set)"; \
+	elif ! printf 'int main(void){return 0;}\n' | $(CC) -fsanitize=address -x c - -o $(BUILD)/asan-probe 2>/dev/null; then \
+	    echo "check-asan-regress: SKIPPED ($(CC) cannot link -fsanitize=address)"; \
+	else rm -f $(BUILD)/asan-probe; $(MAKE) --no-print-directory $(ASAN_REGRESS) >/dev/null && \
+	    ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1 $(ASAN_REGRESS); fi
