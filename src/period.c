@@ -999,8 +999,8 @@ static int ws_period_any(const wheelset_model *m, double A, double *VT)
  * Brent's minimisation near the turning point and around the smallest;
  * apex margins within 5e-13 of
  * their terms are recomputed in double-double).
- * Work: at most 52 orbit points for the predicate, 120 more for the
- * trapezoidal rule and 480 for Gauss-Kronrod: 652; each point is one closed
+ * Work: at most 208 orbit points for the predicate, 120 more for the
+ * trapezoidal rule and 480 for Gauss-Kronrod: 808; each point is one closed
  * form or one Gauss-Legendre sum of at most 64 x 8 terms.
  * Special cases: A < 0 gives the same orbit as |A| (T even in A); |A| < 1e-20
  * gives 2 pi/omega; V < 0 runs the orbit backwards (same T, |V| is used);
@@ -1077,7 +1077,7 @@ int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda)
  * Elsewhere the base-circle condition can bind at the turning point close
  * to tangency, where the period grows like log(1/W(A)).
  * Accuracy: tests/test_edges.c and tests/test_period_ref.c (independent
- * high-precision boundaries).  Work: at most 63 x 52 orbit points.
+ * high-precision boundaries).  Work: at most 63 x 208 orbit points.
  * Special cases: EDOMAIN if no positive amplitude qualifies (not seen for a
  * physical model: the origin is inside the physical region).
  * Errors: EINVAL for NULL or a non-physical model.
