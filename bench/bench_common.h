@@ -9,7 +9,7 @@
 
 /* The inlined limit: classic RK4 written out for n = 2 on the field X of m,
  * calling wheelset_field_X directly (no callback), nsteps steps of dt. */
-static void rk4_inlined(const wheelset_model *m, double dt, size_t nsteps, double y[2])
+static inline void rk4_inlined(const wheelset_model *m, double dt, size_t nsteps, double y[2])
 {
     size_t i;
     for (i = 0; i < nsteps; i++) {
@@ -26,9 +26,46 @@ static void rk4_inlined(const wheelset_model *m, double dt, size_t nsteps, doubl
     }
 }
 
+/* The fully inlined baseline: classic RK4 for n = 2 with the corrected
+ * field X written out in the loop (the library's formulas of geometry.c and
+ * fields.c: 1 - cos formed as sin^2/(1 + cos), k - G and G from n(cos psi)
+ * and ws_gc2's forms; ERRATA E1, E2), no function call but libm's, no
+ * checks at all: what a user would write by hand for one model. */
+static inline void field_X_inline(const wheelset_model *m, double psi, double th, double k[2])
+{
+    const double h = m->h, kk = m->k, l = m->l, V = m->V;
+    const double kl = l >= 0.5 ? kk - (1.0 - l) : (kk - 1.0) + l;
+    const double c = cos(psi), s = sin(psi), ct = cos(th), st = sin(th);
+    const double as = h * fabs(s), cW2 = (c - as) * (c + as), c2 = c * c;
+    const double W2 = cW2 / c2, W = sqrt(W2);
+    const double up = s * s / (1.0 + c), ut = ct > 0.0 ? st * st / (1.0 + ct) : 1.0 - ct;
+    const double Gc2 = up <= 0.5 ? ((1.0 - l) - up) - c * ut : c * ct - l;
+    const double G = Gc2 / c2;
+    const double n = up <= 0.5 ? kl + up * ((1.0 - 2.0 * kk) + kk * up) : (kk * c - 1.0) * c + l;
+    const double kG = (n + c * ut) / c2;
+    const double D = G * kG * (h * h) + st * st * W2;
+    const double S = V * W / (c * D);
+    k[0] = -st * S;
+    k[1] = (h * h) * s * kG / cW2 * S;
+}
+
+static inline void rk4_full_inline(const wheelset_model *m, double dt, size_t nsteps, double y[2])
+{
+    size_t i;
+    for (i = 0; i < nsteps; i++) {
+        double k1[2], k2[2], k3[2], k4[2];
+        field_X_inline(m, y[0], y[1], k1);
+        field_X_inline(m, y[0] + 0.5 * dt * k1[0], y[1] + 0.5 * dt * k1[1], k2);
+        field_X_inline(m, y[0] + 0.5 * dt * k2[0], y[1] + 0.5 * dt * k2[1], k3);
+        field_X_inline(m, y[0] + dt * k3[0], y[1] + dt * k3[1], k4);
+        y[0] += dt / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]);
+        y[1] += dt / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]);
+    }
+}
+
 /* RHS calls at which the error reaches target, interpolated log-log between
  * the bracketing tolerances of a work-precision table (NaN if not bracketed). */
-static double calls_at(const double *err, const double *calls, int n, double target)
+static inline double calls_at(const double *err, const double *calls, int n, double target)
 {
     int i;
     for (i = 0; i + 1 < n; i++)

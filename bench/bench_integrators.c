@@ -28,27 +28,59 @@ static volatile double sink;
 
 /* ---------------------------------------------------------------- RK4 */
 
+/* RK4 of X over 10 periods, 20000 steps, five ways, interleaved in each of
+ * REPS rounds; medians per way, ratios of the medians.  Noise: the spread
+ * (max/min over the rounds of the ratio rk4_X / baseline) is printed too. */
 static void table_rk4(double T)
 {
-    enum { REPS = 21, NSTEPS = 20000 };
-    double a[REPS], b[REPS], work[8];
-    int r;
+    enum { REPS = 31, NSTEPS = 20000, NWAY = 6 };
+    static const char *const names[NWAY] = {
+        "baseline: RK4 loop with the field X written out (fully inlined, no checks)",
+        "wheelset_rk4_X (no callback)",
+        "wheelset_rk4 through wheelset_rhs_X",
+        "RK4 loop calling wheelset_field_X (the old baseline)",
+        "wheelset_rk4_Y (no callback; n = 4)",
+        "wheelset_rk4 through wheelset_rhs_Y (n = 4)",
+    };
+    double ns[NWAY][REPS], rat[REPS], work[16], t1 = 10.0 * T, dev = 0.0;
+    int r, w;
     for (r = 0; r < REPS; r++) {
-        double y[2] = { 0.2, 0.0 }, t0 = bench_now();
-        rk4_inlined(&model, 10.0 * T / NSTEPS, NSTEPS, y);
-        a[r] = (bench_now() - t0) / NSTEPS * 1e9;
-        sink = y[0];
-        y[0] = 0.2; y[1] = 0.0;
-        t0 = bench_now();
-        wheelset_rk4(wheelset_rhs_X, (void *)(size_t)&model, 2, 0.0, 10.0 * T, NSTEPS, y, work);
-        b[r] = (bench_now() - t0) / NSTEPS * 1e9;
-        sink = y[0];
+        for (w = 0; w < NWAY; w++) {
+            double y[4] = { 0.2, 0.0, 0.2, 0.0 }, t0 = bench_now();
+            switch (w) {
+            case 0: rk4_full_inline(&model, t1 / NSTEPS, NSTEPS, y); break;
+            case 1: wheelset_rk4_X(&model, 0.0, t1, NSTEPS, y); break;
+            case 2: wheelset_rk4(wheelset_rhs_X, (void *)(size_t)&model, 2, 0.0, t1, NSTEPS, y, work); break;
+            case 3: rk4_inlined(&model, t1 / NSTEPS, NSTEPS, y); break;
+            case 4: y[0] = y[1] = 0.0; wheelset_rk4_Y(&model, 0.0, t1, NSTEPS, y); break;
+            default: y[0] = y[1] = 0.0; wheelset_rk4(wheelset_rhs_Y, (void *)(size_t)&model, 4, 0.0, t1, NSTEPS, y, work); break;
+            }
+            ns[w][r] = (bench_now() - t0) / NSTEPS * 1e9;
+            sink = y[0];
+            if (r == 0 && w == 1) {
+                double yb[2] = { 0.2, 0.0 };
+                rk4_full_inline(&model, t1 / NSTEPS, NSTEPS, yb);
+                dev = hypot(y[0] - yb[0], y[1] - yb[1]);
+            }
+        }
+        rat[r] = ns[1][r] / ns[0][r];
     }
     {
-        double ma = bench_median(a, REPS), mb = bench_median(b, REPS);
-        printf("| RK4 step (4 evaluations of X) | ns per step | ratio |\n|---|---:|---:|\n");
-        printf("| inlined loop calling wheelset_field_X (the limit) | %.1f | 1.00 |\n", ma);
-        printf("| wheelset_rk4 through wheelset_rhs_X | %.1f | %.3f |\n\n", mb, mb / ma);
+        double med[NWAY], lo = rat[0], hi = rat[0];
+        for (r = 1; r < REPS; r++) {
+            lo = rat[r] < lo ? rat[r] : lo;
+            hi = rat[r] > hi ? rat[r] : hi;
+        }
+        for (w = 0; w < NWAY; w++)
+            med[w] = bench_median(ns[w], REPS);
+        printf("| RK4 of X, 10 periods, %d steps (4 evaluations each) | ns per step | ratio to baseline |\n"
+               "|---|---:|---:|\n", NSTEPS);
+        for (w = 0; w < NWAY; w++)
+            printf("| %s | %.1f | %.3f |\n", names[w], med[w], med[w] / med[0]);
+        printf("\nwheelset_rk4 through wheelset_rhs_X / wheelset_rk4_X: %.2fx; through wheelset_rhs_Y / "
+               "wheelset_rk4_Y: %.2fx.  Ratio rk4_X/baseline per round: min %.3f, median %.3f, max %.3f "
+               "(%d rounds).  |y_rk4_X - y_baseline| = %.1e (rounding).\n\n",
+               med[2] / med[1], med[5] / med[4], lo, bench_median(rat, REPS), hi, REPS, dev);
     }
 }
 
@@ -220,16 +252,33 @@ static void table_period(double T)
     }
 }
 
-int main(void)
+/* Usage: bench_integrators [TABLE...]: rk4, wp (work-precision),
+ * overhead, period; all by default. */
+static int want(int argc, char **argv, const char *name)
+{
+    int i;
+    if (argc < 2)
+        return 1;
+    for (i = 1; i < argc; i++)
+        if (strcmp(argv[i], name) == 0)
+            return 1;
+    return 0;
+}
+
+int main(int argc, char **argv)
 {
     double T;
     if (wheelset_period(&model, 0.2, &T) != WHEELSET_OK) {
         fprintf(stderr, "bench: wheelset_period failed\n");
         return 1;
     }
-    table_rk4(T);
-    table_work_precision(T);
-    table_overhead();
-    table_period(T);
+    if (want(argc, argv, "rk4"))
+        table_rk4(T);
+    if (want(argc, argv, "wp"))
+        table_work_precision(T);
+    if (want(argc, argv, "overhead"))
+        table_overhead();
+    if (want(argc, argv, "period"))
+        table_period(T);
     return 0;
 }

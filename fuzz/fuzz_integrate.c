@@ -4,7 +4,9 @@
  * DBL_MAX - starts at a fuzzed call), the dimension, initial state, times,
  * step counts and every field of wheelset_rk45_opts (tolerances included:
  * <= 0, NaN, Inf, subnormal, huge), then
- *   wheelset_rk4_step, wheelset_rk4, wheelset_rk45 or wheelset_dop853 (the
+ *   wheelset_rk4_step, wheelset_rk4, for the wheelset's X and Y also
+ *   wheelset_rk4_X / wheelset_rk4_Y (the same doubles and matching codes
+ *   as wheelset_rk4 with wheelset_rhs_X / _Y), wheelset_rk45 or wheelset_dop853 (the
  *   input picks), its _init and a few rounds of _step, _dense (at fuzzed
  *   times), _event (fuzzed direction, start and event function) and _get,
  * optionally with one double of the stepping state's header clobbered (a
@@ -229,6 +231,44 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             fz_fail("wheelset_rk4", "y written on failure", rc);
         if (rc == 0 && !finite_n(y, n))
             fz_fail("wheelset_rk4", "OK with a non-finite state", rc);
+    }
+
+    /* ------------------------- wheelset_rk4_X / _Y against wheelset_rk4 */
+    if (s.kind == 0 || s.kind == 2) {
+        double w4[4 * NMAX], yr[NMAX];
+        /* no input byte consumed (the corpus decodes as before): 0 .. 63 */
+        size_t nsteps = (size_t)((osel >> 2) & 63u);
+        const char *name = s.kind == 0 ? "wheelset_rk4_X" : "wheelset_rk4_Y";
+        int model_ok = wheelset_model_check(&s.m) == WHEELSET_OK;
+        int bad = !model_ok || !finite_n(y0, n) || !isfinite(t0) || !isfinite(t1) || nsteps == 0;
+        int rr;
+        memcpy(y, y0, sizeof y);
+        memcpy(yr, y0, sizeof yr);
+        rc = s.kind == 0 ? wheelset_rk4_X(&s.m, t0, t1, nsteps, y)
+                         : wheelset_rk4_Y(&s.m, t0, t1, nsteps, y);
+        rr = wheelset_rk4(s.kind == 0 ? wheelset_rhs_X : wheelset_rhs_Y, (void *)&s.m, n, t0, t1,
+                          nsteps, yr, w4);
+        if (!ws_doc_allows_name(name, rc))
+            fz_fail(name, "undocumented code", rc);
+        if (bad != (rc == WHEELSET_EINVAL))
+            fz_fail(name, "EINVAL not exactly for the invalid arguments", rc);
+        if (rc != 0 && memcmp(y, y0, sizeof y) != 0)
+            fz_fail(name, "y written on failure", rc);
+        if (rc == 0 && !finite_n(y, n))
+            fz_fail(name, "OK with a non-finite state", rc);
+        /* the same nodes and arithmetic as wheelset_rk4 with the built-in
+         * right-hand side: the same doubles, ECALLBACK there is the field's
+         * EDOMAIN / ESINGULAR here */
+        if (!bad) {
+            if ((rr == WHEELSET_OK) != (rc == WHEELSET_OK))
+                fz_fail(name, "succeeds where wheelset_rk4 with the field does not, or the reverse", rc);
+            if (rc == WHEELSET_OK && memcmp(y, yr, n * sizeof y[0]) != 0)
+                fz_fail(name, "not the doubles of wheelset_rk4 with the field", rc);
+            if (rr == WHEELSET_ECALLBACK && rc != WHEELSET_EDOMAIN && rc != WHEELSET_ESINGULAR)
+                fz_fail(name, "not EDOMAIN/ESINGULAR where wheelset_rk4 gives ECALLBACK", rc);
+            if (rr == WHEELSET_EDOMAIN && rc != WHEELSET_EDOMAIN)
+                fz_fail(name, "not EDOMAIN where wheelset_rk4 gives EDOMAIN", rc);
+        }
     }
 
     /* ----------------------------------------------------------- RK45 */

@@ -66,7 +66,7 @@ extern "C" {
 /* ---------------------------------------------------------------- version */
 
 #define WHEELSET_VERSION_MAJOR 1
-#define WHEELSET_VERSION_MINOR 0
+#define WHEELSET_VERSION_MINOR 1
 #define WHEELSET_VERSION_PATCH 0
 /* 10000*major + 100*minor + patch of this header. */
 #define WHEELSET_VERSION_NUMBER \
@@ -371,6 +371,41 @@ WHEELSET_API int wheelset_rk4_step(wheelset_rhs f, void *user, size_t n, double 
 WHEELSET_API int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1,
                               size_t nsteps, double *y, double *work);
 
+/* RK4 of the wheelset's own fields, without a callback (since 1.1):
+ * wheelset_rk4 with wheelset_rhs_X (y = (psi, theta) [rad], n = 2) or
+ * wheelset_rhs_Y (q = (x/d, phi, psi, theta), n = 4: d/dt (x/d) = V/h,
+ * phi' = G S, (psi', theta') = X), time t [s], written out for them.
+ *
+ * Method: the tableau, the nodes t0 + i dt, dt = (t1 - t0)/nsteps, and the
+ * arithmetic of wheelset_rk4, operation for operation; each stage evaluates
+ * the field with the library's own formulas (those of wheelset_field_X,
+ * ERRATA E1, E2), its trigonometry (cos, sin of psi and theta) computed once
+ * and shared by S, G and the rates.  m is checked once per call.
+ * Accuracy: the result is that of wheelset_rk4 with wheelset_rhs_X /
+ * wheelset_rhs_Y bit for bit (built with -ffp-contract=off, as the library
+ * is; a compiler contracting a*b+c into fma differs by rounding); global
+ * error O(dt^4).  No workspace: y / q (2 / 4 doubles) is overwritten with
+ * the state at t1, only on success; t0 == t1 returns WHEELSET_OK without
+ * evaluating the field.  Spans as wheelset_rk4 (a few ulp, subnormal, wider
+ * than DBL_MAX).
+ *
+ * Errors (y / q untouched on every error, also after some steps were
+ * taken); where wheelset_rk4 with wheelset_rhs_X / _Y returns
+ * WHEELSET_ECALLBACK (the right-hand side returned non-zero), these return
+ * the field's own reason:
+ *   WHEELSET_EINVAL     NULL or non-physical m, NULL y / q, nsteps == 0,
+ *                       non-finite t0, t1 or y / q;
+ *   WHEELSET_EDOMAIN    a stage state outside the domain (|psi| >= pi/2,
+ *                       |h tan psi| >= 1) or not finite, or a step produced
+ *                       a non-finite state;
+ *   WHEELSET_ESINGULAR  a stage state on a singular curve (D = 0), or S or
+ *                       a rate overflows (for Y also V/h, G S).
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR. */
+WHEELSET_API int wheelset_rk4_X(const wheelset_model *m, double t0, double t1, size_t nsteps,
+                                double y[2]);
+WHEELSET_API int wheelset_rk4_Y(const wheelset_model *m, double t0, double t1, size_t nsteps,
+                                double q[4]);
+
 /* Options of the adaptive integrator.  Set size = sizeof(wheelset_rk45_opts),
  * best with WHEELSET_RK45_OPTS_INIT; the library reads only the fields that
  * fit in size (the others take their defaults), and a size that does not
@@ -606,7 +641,7 @@ WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double 
  * docs/PERFORMANCE.md).  Every cancelling difference (1 - cos theta, k - G,
  * 1 - l, k - 1 + l) is formed directly.  A = 0 gives 2 pi/omega;
  * T(-A) = T(A); V < 0 gives the same T as |V|.  Bounded work: at most
- * 652 evaluations of the orbit (typically 9), each a closed form or, where
+ * 808 evaluations of the orbit (typically about 20), each a closed form or, where
  * that would cancel, a Gauss-Legendre sum of at most 512 terms.  Errors:
  * EINVAL (NULL, non-finite A, non-physical m), EDOMAIN (V = 0: no motion;
  * |A| > wheelset_max_amplitude: the orbit is not closed inside the physical
@@ -631,7 +666,7 @@ WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, doubl
  * h, k, l only.  Accuracy: within a few ulp of the true boundary (margins
  * within rounding of zero are decided in double-double).  Bounded work: a
  * bisection on the bit patterns (at most 63 steps) of the predicate of
- * wheelset_period (at most 52 orbit evaluations each).  Errors: EINVAL
+ * wheelset_period (at most 208 orbit evaluations each).  Errors: EINVAL
  * (NULL, non-physical m), EDOMAIN (no positive amplitude qualifies; not seen
  * for a physical model).
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */

@@ -99,7 +99,7 @@ awk '{ print $1 }' "$tmp/rename" | LC_ALL=C sort -u > "$tmp/clash"
                         if (l ~ /^[ \t]*#[ \t]*include[ \t]*"wheelset\.h"/) continue
                         # internal functions shared by several files become
                         # static: their later definitions inherit the linkage
-                        if (l ~ /^[A-Za-z_]/ && l !~ /^(static|typedef|struct|union|enum|extern)[ \t]/ &&
+                        if (l ~ /^[A-Za-z_]/ && l !~ /^(static|typedef|struct|union|enum|extern|WS_ALWAYS_INLINE)[ \t]/ &&
                             l ~ /(^|[^A-Za-z0-9_])ws_[A-Za-z0-9_]*[ \t]*\(/)
                             l = "static " l
                         print l

@@ -2,29 +2,13 @@
  * and their wheelset_rhs wrappers. */
 #include "internal.h"
 
-/*
- * Method: S = V W/(cos psi D), D = G (k - G) h^2 + sin^2 theta W^2 (ERRATA E1;
- * the printed (2.3.63) lacks the factor W/cos psi).
- * Special cases: D = 0 (the singular curves (3.1.11)) or an overflowing S
- * give ESINGULAR.
- */
-int ws_speed(const wheelset_model *m, const ws_state *s, double *S)
-{
-    double D = ws_denominator(m, s);
-    double v;
-    if (D == 0.0)
-        return WHEELSET_ESINGULAR;
-    v = m->V * s->W / (s->cpsi * D);
-    if (!ws_finite(v))
-        return WHEELSET_ESINGULAR;
-    *S = v;
-    return WHEELSET_OK;
-}
+/* ws_speed, ws_field_X, ws_state_init_inline: internal.h (shared with
+ * rk4_field.c), expanded into each entry point below. */
 
 int wheelset_speed_S(const wheelset_model *m, double psi, double theta, double *S)
 {
     ws_state s;
-    int rc = ws_state_init(m, psi, theta, &s);
+    int rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
     if (!S)
@@ -32,27 +16,14 @@ int wheelset_speed_S(const wheelset_model *m, double psi, double theta, double *
     return ws_speed(m, &s, S);
 }
 
-/* X = S Z (3.1.1)-(3.1.2) corrected: the single evaluation behind X and Y. */
-static int ws_field_X(const wheelset_model *m, const ws_state *s, double *S, double out[2])
-{
-    double x1, x2;
-    int rc = ws_speed(m, s, S);
-    if (rc != WHEELSET_OK)
-        return rc;
-    x1 = -s->sth * *S;
-    x2 = ws_z2(m, s) * *S;
-    if (!ws_finite(x1) || !ws_finite(x2))
-        return WHEELSET_ESINGULAR;
-    out[0] = x1;
-    out[1] = x2;
-    return WHEELSET_OK;
-}
-
-int wheelset_field_X(const wheelset_model *m, double psi, double theta, double out[2])
+/* The bodies of wheelset_field_X, _Z, _Y, expanded into them and into the
+ * wheelset_rhs_* wrappers below (no call between a right-hand side and the
+ * field's code, also through the shared library's exported names). */
+static inline int field_X(const wheelset_model *m, double psi, double theta, double out[2])
 {
     ws_state s;
     double S;
-    int rc = ws_state_init(m, psi, theta, &s);
+    int rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
     if (!out)
@@ -64,11 +35,11 @@ int wheelset_field_X(const wheelset_model *m, double psi, double theta, double o
  * Method: Z = (-sin theta, h^2 sin psi (k - G)/(cos^2 psi - h^2 sin^2 psi))
  * (3.2.5)-(3.2.6) with the factor 1/cos^2 psi the print drops (ERRATA).
  */
-int wheelset_field_Z(const wheelset_model *m, double psi, double theta, double out[2])
+static inline int field_Z(const wheelset_model *m, double psi, double theta, double out[2])
 {
     ws_state s;
     double z2;
-    int rc = ws_state_init(m, psi, theta, &s);
+    int rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
     if (!out)
@@ -85,7 +56,7 @@ int wheelset_field_Z(const wheelset_model *m, double psi, double theta, double o
  * Method: Y = (V/h, G S, X1, X2) (2.3.59)-(2.3.62) corrected; x/d and phi
  * are cyclic.
  */
-int wheelset_field_Y(const wheelset_model *m, const double q[4], double dq[4])
+static inline int field_Y(const wheelset_model *m, const double q[4], double dq[4])
 {
     ws_state s;
     double S, x[2], xdot, phidot;
@@ -94,7 +65,7 @@ int wheelset_field_Y(const wheelset_model *m, const double q[4], double dq[4])
         return WHEELSET_EINVAL;
     if (!ws_finite(q[0]) || !ws_finite(q[1]))
         return WHEELSET_EINVAL;
-    rc = ws_state_init(m, q[2], q[3], &s);
+    rc = ws_state_init_inline(m, q[2], q[3], &s);
     if (rc != WHEELSET_OK)
         return rc;
     rc = ws_field_X(m, &s, &S, x);
@@ -111,6 +82,21 @@ int wheelset_field_Y(const wheelset_model *m, const double q[4], double dq[4])
     return WHEELSET_OK;
 }
 
+int wheelset_field_X(const wheelset_model *m, double psi, double theta, double out[2])
+{
+    return field_X(m, psi, theta, out);
+}
+
+int wheelset_field_Z(const wheelset_model *m, double psi, double theta, double out[2])
+{
+    return field_Z(m, psi, theta, out);
+}
+
+int wheelset_field_Y(const wheelset_model *m, const double q[4], double dq[4])
+{
+    return field_Y(m, q, dq);
+}
+
 /* Maps a field's code to the wheelset_rhs convention: 0 ok, +1 retry with a
  * smaller step (state outside the domain or singular), < 0 stop. */
 static int ws_rhs_code(int rc)
@@ -125,7 +111,7 @@ int wheelset_rhs_X(double t, const double *y, double *dydt, void *user)
     (void)t;
     if (!y || !dydt)
         return WHEELSET_EINVAL;
-    return ws_rhs_code(wheelset_field_X((const wheelset_model *)user, y[0], y[1], dydt));
+    return ws_rhs_code(field_X((const wheelset_model *)user, y[0], y[1], dydt));
 }
 
 int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user)
@@ -133,7 +119,7 @@ int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user)
     (void)t;
     if (!y || !dydt)
         return WHEELSET_EINVAL;
-    return ws_rhs_code(wheelset_field_Z((const wheelset_model *)user, y[0], y[1], dydt));
+    return ws_rhs_code(field_Z((const wheelset_model *)user, y[0], y[1], dydt));
 }
 
 int wheelset_rhs_Y(double t, const double *y, double *dydt, void *user)
@@ -141,7 +127,7 @@ int wheelset_rhs_Y(double t, const double *y, double *dydt, void *user)
     (void)t;
     if (!y || !dydt)
         return WHEELSET_EINVAL;
-    return ws_rhs_code(wheelset_field_Y((const wheelset_model *)user, y, dydt));
+    return ws_rhs_code(field_Y((const wheelset_model *)user, y, dydt));
 }
 
 int wheelset_rhs_XT(double t, const double *y, double *dydt, void *user)
@@ -153,7 +139,7 @@ int wheelset_rhs_XT(double t, const double *y, double *dydt, void *user)
     (void)t;
     if (!y || !dydt || !ws_finite(y[2]))
         return WHEELSET_EINVAL;
-    rc = ws_state_init(m, y[0], y[1], &s);
+    rc = ws_state_init_inline(m, y[0], y[1], &s);
     if (rc == WHEELSET_OK)
         rc = ws_field_X(m, &s, &S, x);
     if (rc != WHEELSET_OK)

@@ -10,21 +10,9 @@
  */
 int ws_psi_check(const wheelset_model *m, double psi, double *cpsi, double *spsi, double *cW2)
 {
-    double c, s, as, p;
-    if (wheelset_model_check(m) != WHEELSET_OK || !ws_finite(psi))
+    if (wheelset_model_check(m) != WHEELSET_OK)
         return WHEELSET_EINVAL;
-    if (!(fabs(psi) < WS_PI_2))
-        return WHEELSET_EDOMAIN;
-    c = cos(psi);
-    s = sin(psi);
-    as = m->h * fabs(s);
-    p = (c - as) * (c + as);
-    if (!(p > 0.0) || !(c > 0.0))
-        return WHEELSET_EDOMAIN;
-    *cpsi = c;
-    *spsi = s;
-    *cW2 = p;
-    return WHEELSET_OK;
+    return ws_psi_part(m, psi, cpsi, spsi, cW2); /* internal.h */
 }
 
 /*
@@ -40,22 +28,5 @@ int ws_psi_check(const wheelset_model *m, double psi, double *cpsi, double *spsi
  */
 int ws_state_init(const wheelset_model *m, double psi, double theta, ws_state *s)
 {
-    double c2;
-    int rc;
-    if (!s || !ws_finite(theta))
-        return WHEELSET_EINVAL;
-    rc = ws_psi_check(m, psi, &s->cpsi, &s->spsi, &s->cW2);
-    if (rc != WHEELSET_OK)
-        return rc;
-    c2 = s->cpsi * s->cpsi;
-    s->cth = cos(theta);
-    s->sth = sin(theta);
-    s->W2 = s->cW2 / c2;
-    s->W = sqrt(s->W2);
-    s->upsi = s->spsi * s->spsi / (1.0 + s->cpsi);
-    s->uth = s->cth > 0.0 ? s->sth * s->sth / (1.0 + s->cth) : 1.0 - s->cth;
-    s->Gc2 = ws_gc2(m->l, s->upsi, s->cpsi, s->uth, s->cth);
-    s->G = s->Gc2 / c2;
-    s->kG = (ws_n_of_u(m->k, ws_kl(m), m->l, s->upsi, s->cpsi) + s->cpsi * s->uth) / c2;
-    return WHEELSET_OK;
+    return ws_state_init_inline(m, psi, theta, s); /* internal.h */
 }

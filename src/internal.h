@@ -13,6 +13,15 @@
 #include <math.h>
 #include <stdint.h>
 
+/* For the few helpers that must be expanded where they are called (the
+ * field's code in the integrators' inner loops and the fields' entry
+ * points), whatever the compiler's size heuristics say. */
+#if defined(__GNUC__)
+#define WS_ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define WS_ALWAYS_INLINE static inline
+#endif
+
 /* pi/2 rounded down to a double: |psi| >= WS_PI_2 is outside the Euler chart. */
 #define WS_PI_2 1.57079632679489661923
 
@@ -103,6 +112,70 @@ int ws_state_init(const wheelset_model *m, double psi, double theta, ws_state *s
  * EINVAL/EDOMAIN as ws_state_init; on success *cpsi, *spsi, *cW2. */
 int ws_psi_check(const wheelset_model *m, double psi, double *cpsi, double *spsi, double *cW2);
 
+/* The bodies of ws_psi_check and ws_state_init for a model already checked
+ * (wheelset_model_check once per call: the integrators of the field,
+ * rk4_field.c); geometry.c documents the method.  ws_psi_part: EINVAL for a
+ * non-finite psi, EDOMAIN as ws_psi_check.  ws_state_theta: the rest of the
+ * state for a finite theta, given s->cpsi, s->spsi, s->cW2. */
+WS_ALWAYS_INLINE int ws_psi_part(const wheelset_model *m, double psi, double *cpsi, double *spsi,
+                                 double *cW2)
+{
+    double c, s, as, p;
+    if (!ws_finite(psi))
+        return WHEELSET_EINVAL;
+    if (!(fabs(psi) < WS_PI_2))
+        return WHEELSET_EDOMAIN;
+    c = cos(psi);
+    s = sin(psi);
+    as = m->h * fabs(s);
+    p = (c - as) * (c + as);
+    if (!(p > 0.0) || !(c > 0.0))
+        return WHEELSET_EDOMAIN;
+    *cpsi = c;
+    *spsi = s;
+    *cW2 = p;
+    return WHEELSET_OK;
+}
+
+WS_ALWAYS_INLINE void ws_state_theta(const wheelset_model *m, double theta, ws_state *s)
+{
+    const double c2 = s->cpsi * s->cpsi;
+    s->cth = cos(theta);
+    s->sth = sin(theta);
+    s->W2 = s->cW2 / c2;
+    s->W = sqrt(s->W2);
+    s->upsi = s->spsi * s->spsi / (1.0 + s->cpsi);
+    s->uth = s->cth > 0.0 ? s->sth * s->sth / (1.0 + s->cth) : 1.0 - s->cth;
+    s->Gc2 = ws_gc2(m->l, s->upsi, s->cpsi, s->uth, s->cth);
+    s->G = s->Gc2 / c2;
+    s->kG = (ws_n_of_u(m->k, ws_kl(m), m->l, s->upsi, s->cpsi) + s->cpsi * s->uth) / c2;
+}
+
+/* wheelset_model_check's test (model.c documents it), for inlining. */
+static inline int ws_model_ok(const wheelset_model *m)
+{
+    if (!m)
+        return 0;
+    if (!ws_finite(m->h) || !ws_finite(m->k) || !ws_finite(m->l) || !ws_finite(m->V))
+        return 0;
+    return m->h > 0.0 && 1.0 - m->l > 0.0 && ws_kl(m) > 0.0;
+}
+
+/* ws_state_init, for inlining into the fields' entry points (fields.c):
+ * the same checks in the same order, the same formulas. */
+WS_ALWAYS_INLINE int ws_state_init_inline(const wheelset_model *m, double psi, double theta,
+                                          ws_state *s)
+{
+    int rc;
+    if (!s || !ws_finite(theta) || !ws_model_ok(m))
+        return WHEELSET_EINVAL;
+    rc = ws_psi_part(m, psi, &s->cpsi, &s->spsi, &s->cW2);
+    if (rc != WHEELSET_OK)
+        return rc;
+    ws_state_theta(m, theta, s);
+    return WHEELSET_OK;
+}
+
 /* Contact points on the axis, units of d, (2.3.30)-(2.3.31):
  * chi_l = Sigma + Delta, chi_r = Sigma - Delta. */
 void ws_contact_chi(const wheelset_model *m, const ws_state *s, double *chi_l, double *chi_r);
@@ -119,7 +192,40 @@ static inline double ws_z2(const wheelset_model *m, const ws_state *s)
     return (m->h * m->h) * s->spsi * s->kG / s->cW2;
 }
 
-/* S = V W/(cos psi D); ESINGULAR when D = 0 or S overflows. */
-int ws_speed(const wheelset_model *m, const ws_state *s, double *S);
+/* S = V W/(cos psi D); ESINGULAR when D = 0 or S overflows.
+ * Method: S = V W/(cos psi D), D = G (k - G) h^2 + sin^2 theta W^2 (ERRATA E1;
+ * the printed (2.3.63) lacks the factor W/cos psi).
+ * Special cases: D = 0 (the singular curves (3.1.11)) or an overflowing S
+ * give ESINGULAR. */
+static inline int ws_speed(const wheelset_model *m, const ws_state *s, double *S)
+{
+    double den = ws_denominator(m, s);
+    double v;
+    if (den == 0.0)
+        return WHEELSET_ESINGULAR;
+    v = m->V * s->W / (s->cpsi * den);
+    if (!ws_finite(v))
+        return WHEELSET_ESINGULAR;
+    *S = v;
+    return WHEELSET_OK;
+}
+
+/* X = S Z (3.1.1)-(3.1.2) corrected: the single evaluation behind
+ * wheelset_field_X, _Y, the wheelset_rhs_* and wheelset_rk4_X, _Y; *S and
+ * out written on success, ESINGULAR as ws_speed or when a rate overflows. */
+static inline int ws_field_X(const wheelset_model *m, const ws_state *s, double *S, double out[2])
+{
+    double x1, x2;
+    int rc = ws_speed(m, s, S);
+    if (rc != WHEELSET_OK)
+        return rc;
+    x1 = -s->sth * *S;
+    x2 = ws_z2(m, s) * *S;
+    if (!ws_finite(x1) || !ws_finite(x2))
+        return WHEELSET_ESINGULAR;
+    out[0] = x1;
+    out[1] = x2;
+    return WHEELSET_OK;
+}
 
 #endif

@@ -7,13 +7,7 @@
  */
 int wheelset_model_check(const wheelset_model *m)
 {
-    if (!m)
-        return WHEELSET_EINVAL;
-    if (!ws_finite(m->h) || !ws_finite(m->k) || !ws_finite(m->l) || !ws_finite(m->V))
-        return WHEELSET_EINVAL;
-    if (!(m->h > 0.0) || !(1.0 - m->l > 0.0) || !(ws_kl(m) > 0.0))
-        return WHEELSET_EINVAL;
-    return WHEELSET_OK;
+    return ws_model_ok(m) ? WHEELSET_OK : WHEELSET_EINVAL; /* internal.h */
 }
 
 /*

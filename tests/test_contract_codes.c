@@ -104,7 +104,8 @@ static void test_table_is_sane(void **state)
         "wheelset_energy", "wheelset_kinetic", "wheelset_potential", "wheelset_momentum",
         "wheelset_hamiltonian", "wheelset_hamilton_eqs", "wheelset_lagrangian", "wheelset_beta",
         "wheelset_approx_psi", "wheelset_domain", "wheelset_apex_curve", "wheelset_base_curve",
-        "wheelset_saddles", "wheelset_rk4_step", "wheelset_rk4", "wheelset_rk45",
+        "wheelset_saddles", "wheelset_rk4_step", "wheelset_rk4", "wheelset_rk4_X", "wheelset_rk4_Y",
+        "wheelset_rk45",
         "wheelset_rk45_init", "wheelset_rk45_step", "wheelset_rk45_get", "wheelset_rk45_dense",
         "wheelset_rk45_event", "wheelset_dop853", "wheelset_dop853_init", "wheelset_dop853_step",
         "wheelset_dop853_get", "wheelset_dop853_dense", "wheelset_dop853_event",
@@ -226,6 +227,9 @@ static const double hostile[] = { 0.0, -0.0, DBL_MAX, -DBL_MAX, DBL_MIN, -DBL_MI
                                   4.9406564584124654e-324, 1e-300, 1e300, -1e300, 1e154, -1e154,
                                   1.5707963267948963, 1.5707963267948966, 1e-8, 1.0 - 1e-16, 3.5 };
 #define NHOSTILE (sizeof hostile / sizeof hostile[0])
+/* the count as a double, for drawing an index (no integer division in a
+ * floating-point context) */
+#define NHOSTILE_D ((double)sizeof hostile / (double)sizeof hostile[0])
 
 /* codes seen: [function][code + 8] for the summary */
 static long seen[WS_DOC_COUNT][10];
@@ -332,7 +336,7 @@ static void drive_model(const wheelset_model *m, int expensive, int hostile_arg)
         theta = j < 4 ? (urand() - 0.5) * 0.2 * (isfinite(m->h) ? fmin(m->h, 1.0) : 1.0)
                       : (2.0 * urand() - 1.0) * 3.2;
         if (hostile_arg) {
-            double hv = hostile[(size_t)(urand() * (double)NHOSTILE) % NHOSTILE];
+            double hv = hostile[(size_t)(urand() * NHOSTILE_D) % NHOSTILE];
             if (j & 1)
                 psi = hv;
             else
@@ -374,7 +378,7 @@ static void drive_model(const wheelset_model *m, int expensive, int hostile_arg)
     g.v = m->V * (g.d / m->h);
     if (hostile_arg) {
         double *f = (double *)(void *)&g;
-        f[(size_t)(urand() * 5.0) % 5] = hostile[(size_t)(urand() * (double)NHOSTILE) % NHOSTILE];
+        f[(size_t)(urand() * 5.0) % 5] = hostile[(size_t)(urand() * NHOSTILE_D) % NHOSTILE];
     }
     NOTE(wheelset_model_from_geometry, wheelset_model_from_geometry(&g, (wheelset_model *)(void *)out));
     NOTE(wheelset_omega_klingel, wheelset_omega_klingel(&g, out));
@@ -389,7 +393,7 @@ static void drive_model(const wheelset_model *m, int expensive, int hostile_arg)
         if (j == 3)
             A = nextafter(amax, 2.0);
         if (hostile_arg && j == 1)
-            A = hostile[(size_t)(urand() * (double)NHOSTILE) % NHOSTILE];
+            A = hostile[(size_t)(urand() * NHOSTILE_D) % NHOSTILE];
         if (urand() < 0.5)
             A = -A;
         NOTE(wheelset_period, wheelset_period(m, A, out));
@@ -403,7 +407,7 @@ static void drive_model(const wheelset_model *m, int expensive, int hostile_arg)
         span = 6.283185307179586 / w; /* about one period, or 2 pi */
         if (!isfinite(span) || span == 0.0)
             span = 1.0;
-        drive_integrators(m, 0.5 * amax, urand() < 0.8 ? span : hostile[(size_t)(urand() * (double)NHOSTILE) % NHOSTILE]);
+        drive_integrators(m, 0.5 * amax, urand() < 0.8 ? span : hostile[(size_t)(urand() * NHOSTILE_D) % NHOSTILE]);
     }
 }
 
@@ -465,7 +469,7 @@ static void test_hostile_models(void **state)
          * arguments and geometry fields too */
         f = (int)(urand() * 5.0);
         if (f < 4)
-            ((double *)(void *)&m)[f] = hostile[(size_t)(urand() * (double)NHOSTILE) % NHOSTILE];
+            ((double *)(void *)&m)[f] = hostile[(size_t)(urand() * NHOSTILE_D) % NHOSTILE];
         drive_model(&m, i % 16 == 0, 1);
     }
     print_summary("hostile models and arguments");
