@@ -579,13 +579,14 @@ WHEELSET_API int wheelset_rk45_event(double *state, wheelset_event g, void *user
  * return > 0 or non-finite is rejected), 11 per rejected step.  Error
  * err = |h| E5^2/sqrt(n (E5^2 + 0.01 E3^2)) from the embedded 5th- and
  * 3rd-order estimators, RMS over sc_i = atol + rtol max(|y_i|, |ynew_i|);
- * controller h_new = h 0.75 err^(-1/8), 1/6 <= h_new/h <= 3, h kept inside
+ * controller h_new = h 0.75 err^(-1/8), 1/3 <= h_new/h <= 6, h kept inside
  * the dead band 0.1 <= err <= 0.43, no growth right after a rejection; starting
  * step HNW I, II.4 with order 8.  Never evaluates f beyond t_end.
  * Accuracy: the method for tight tolerances (<= 1e-8): at error 1e-9 it needs
  * several times fewer calls of f than wheelset_rk45.
- * Special cases and errors: as wheelset_rk45 (ESTEP after 80 consecutive
- * rejections, <= 960 calls).
+ * Special cases and errors: as wheelset_rk45, except that a non-finite
+ * estimate or state (or f > 0) shrinks h by 3, not 5, and ESTEP comes after
+ * 80 consecutive rejections (<= 960 calls).
  *
  * work / state: wheelset_dop853_work_len(n) doubles (20 + 27 n; 0 when
  * n == 0 or the length overflows).  The stepping interface computes the 3

@@ -9,11 +9,12 @@
  * Solving ODE I, 2nd ed. (1993), Section II.10 and the code DOP853 (version
  * of 1993-2004; its published coefficient table is used here, re-typed into
  * the sparse rows below).  Starting step: HNW I, II.4 with order 8.
- * Step-size control: h_new = h 0.75 err^(-1/8), 1/6 <= h_new/h <= 3 (the
+ * Step-size control: h_new = h 0.75 err^(-1/8), 1/3 <= h_new/h <= 6 (the
  * DOP853 controller with beta = 0 and safety 0.75 instead of 0.9: on the
  * wheelset orbit 15% fewer calls at equal error and almost no rejections),
  * no growth right after a rejection, and a dead band 0.1 <= err <= 0.43
- * that keeps h (no pow()).
+ * that keeps h (no pow()); a rejected step shrinks h by at most 3, and a
+ * non-finite estimate or state (or f > 0) by exactly 3.
  *
  * Layout of the state (doubles only): the header of ode.h, then vectors
  * of n: y, k1..k16, stage/new state, 8 dense coefficients, scratch.  What
