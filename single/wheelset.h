@@ -1131,11 +1131,12 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
     ws_state s;
     wheelset_contact out;
     double h, hW, N, oc, xs, xd, tg, tp;
-    int rc = ws_state_init(m, psi, theta, &s);
+    int rc;
+    if (!c)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!c)
-        return WHEELSET_EINVAL;
     h = m->h;
     hW = h * s.W;
     /* N = (1 + h^2)(cos theta cos psi - l) - k h^2
@@ -1867,11 +1868,12 @@ int wheelset_dop853_event(double *state, wheelset_event g, void *user, int direc
 int wheelset_speed_S(const wheelset_model *m, double psi, double theta, double *S)
 {
     ws_state s;
-    int rc = ws_state_init_inline(m, psi, theta, &s);
+    int rc;
+    if (!S)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!S)
-        return WHEELSET_EINVAL;
     return ws_speed(m, &s, S);
 }
 
@@ -1882,11 +1884,12 @@ static inline int field_X(const wheelset_model *m, double psi, double theta, dou
 {
     ws_state s;
     double S;
-    int rc = ws_state_init_inline(m, psi, theta, &s);
+    int rc;
+    if (!out)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!out)
-        return WHEELSET_EINVAL;
     return ws_field_X(m, &s, &S, out);
 }
 
@@ -1898,11 +1901,12 @@ static inline int field_Z(const wheelset_model *m, double psi, double theta, dou
 {
     ws_state s;
     double z2;
-    int rc = ws_state_init_inline(m, psi, theta, &s);
+    int rc;
+    if (!out)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!out)
-        return WHEELSET_EINVAL;
     z2 = ws_z2(m, &s);
     if (!ws_finite(z2))
         return WHEELSET_EDOMAIN;
@@ -2063,11 +2067,12 @@ int wheelset_invariant(const wheelset_model *m, double psi, double theta, double
 {
     ws_state s;
     double h, B, P, sp2, oneMinusP, t1, t2, v;
-    int rc = ws_state_init(m, psi, theta, &s);
+    int rc;
+    if (!I)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!I)
-        return WHEELSET_EINVAL;
     h = m->h;
     B = 1.0 + h * h;
     P = sqrt(s.cW2);

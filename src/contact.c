@@ -37,11 +37,12 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
     ws_state s;
     wheelset_contact out;
     double h, hW, N, oc, xs, xd, tg, tp;
-    int rc = ws_state_init(m, psi, theta, &s);
+    int rc;
+    if (!c)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!c)
-        return WHEELSET_EINVAL;
     h = m->h;
     hW = h * s.W;
     /* N = (1 + h^2)(cos theta cos psi - l) - k h^2

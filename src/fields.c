@@ -8,11 +8,12 @@
 int wheelset_speed_S(const wheelset_model *m, double psi, double theta, double *S)
 {
     ws_state s;
-    int rc = ws_state_init_inline(m, psi, theta, &s);
+    int rc;
+    if (!S)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!S)
-        return WHEELSET_EINVAL;
     return ws_speed(m, &s, S);
 }
 
@@ -23,11 +24,12 @@ static inline int field_X(const wheelset_model *m, double psi, double theta, dou
 {
     ws_state s;
     double S;
-    int rc = ws_state_init_inline(m, psi, theta, &s);
+    int rc;
+    if (!out)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!out)
-        return WHEELSET_EINVAL;
     return ws_field_X(m, &s, &S, out);
 }
 
@@ -39,11 +41,12 @@ static inline int field_Z(const wheelset_model *m, double psi, double theta, dou
 {
     ws_state s;
     double z2;
-    int rc = ws_state_init_inline(m, psi, theta, &s);
+    int rc;
+    if (!out)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init_inline(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!out)
-        return WHEELSET_EINVAL;
     z2 = ws_z2(m, &s);
     if (!ws_finite(z2))
         return WHEELSET_EDOMAIN;

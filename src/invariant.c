@@ -19,11 +19,12 @@ int wheelset_invariant(const wheelset_model *m, double psi, double theta, double
 {
     ws_state s;
     double h, B, P, sp2, oneMinusP, t1, t2, v;
-    int rc = ws_state_init(m, psi, theta, &s);
+    int rc;
+    if (!I)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
+    rc = ws_state_init(m, psi, theta, &s);
     if (rc != WHEELSET_OK)
         return rc;
-    if (!I)
-        return WHEELSET_EINVAL;
     h = m->h;
     B = 1.0 + h * h;
     P = sqrt(s.cW2);

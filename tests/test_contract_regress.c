@@ -267,6 +267,25 @@ static void test_F6_failed_init_invalidates(void **state)
     }
 }
 
+/* F9 (issue 15, API hygiene): a NULL output is EINVAL whatever the state,
+ * as wheelset_domain already did; 1.0 returned EDOMAIN from the state check
+ * first for psi outside the chart. */
+static void test_F9_null_output_before_domain(void **state)
+{
+    const wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    const double psis[] = { 2.0, 1.5, 0.3 }; /* outside the chart, beyond tangency, inside */
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof psis / sizeof psis[0]; i++) {
+        assert_int_equal(wheelset_invariant(&m, psis[i], 0.0, NULL), WHEELSET_EINVAL);
+        assert_int_equal(wheelset_speed_S(&m, psis[i], 0.0, NULL), WHEELSET_EINVAL);
+        assert_int_equal(wheelset_field_X(&m, psis[i], 0.0, NULL), WHEELSET_EINVAL);
+        assert_int_equal(wheelset_field_Z(&m, psis[i], 0.0, NULL), WHEELSET_EINVAL);
+        assert_int_equal(wheelset_contact_solve(&m, psis[i], 0.0, NULL), WHEELSET_EINVAL);
+        assert_int_equal(wheelset_domain(&m, psis[i], 0.0, NULL), WHEELSET_EINVAL);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -276,6 +295,7 @@ int main(void)
         cmocka_unit_test(test_F4_h_max_inf),
         cmocka_unit_test(test_F5_damaged_state),
         cmocka_unit_test(test_F6_failed_init_invalidates),
+        cmocka_unit_test(test_F9_null_output_before_domain),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
