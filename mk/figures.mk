@@ -7,8 +7,8 @@
 #                             error messages, its man page (mandoc -Tlint), and
 #                             make figures run twice (bit for bit) into temporary
 #                             directories, each SVG well-formed (xmllint --noout);
-#                             warns when docs/figures is out of date (part of
-#                             `make check`)
+#                             fails when docs/figures is out of date (part of
+#                             `make check`; WHEELSET_FIGURES_STRICT=0: a warning)
 #   make check-figures-current   fail unless docs/figures is what make figures writes
 #
 # Plain `make` builds the tool $(BUILD)/wheelset (added to `all` below).

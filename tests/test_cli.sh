@@ -344,7 +344,8 @@ if command -v "$XMLLINT" >/dev/null 2>&1; then
 else
     echo "check-cli: SKIPPED: xmllint is not installed (apt-get install -y libxml2-utils): SVGs not validated"
 fi
-# the committed figures are the generated ones
+# the committed figures are the generated ones (a failure: run make figures;
+# WHEELSET_FIGURES_STRICT=0 makes it a warning, e.g. while editing the models)
 stale=""
 for f in "$tmp/f1"/*.svg; do
     b=$(basename "$f")
@@ -356,7 +357,7 @@ for f in "$figdir"/*.svg; do
 done
 if [ -z "$stale" ]; then
     ok
-elif [ "${WHEELSET_FIGURES_STRICT:-0}" = 1 ]; then
+elif [ "${WHEELSET_FIGURES_STRICT:-1}" = 1 ]; then
     bad "$figdir is out of date (run make figures):$stale"
 else
     echo "check-cli: WARNING: $figdir is out of date (run make figures):$stale"
