@@ -478,6 +478,13 @@ typedef struct wheelset_rk45_stats {
     double h_last;
 } wheelset_rk45_stats;
 
+/* The same option and statistics types under method-neutral names (they
+ * serve wheelset_rk45 and wheelset_dop853 alike), with their initialisers. */
+typedef wheelset_rk45_opts wheelset_ode_opts;
+typedef wheelset_rk45_stats wheelset_ode_stats;
+#define WHEELSET_ODE_OPTS_INIT WHEELSET_RK45_OPTS_INIT
+#define WHEELSET_ODE_STATS_INIT WHEELSET_RK45_STATS_INIT
+
 /* Doubles of caller memory for wheelset_rk45 and for a stepping state with n
  * equations (20 + 16 n; 0 when n == 0 or the length overflows).  The library
  * never writes after that length. */

@@ -567,6 +567,14 @@ static void test_item9_initialisers(void **state)
     assert_true(o.max_steps == 0 || o.max_steps == 10000000);
     assert_int_equal(s0.size, sizeof(wheelset_rk45_stats));
     assert_true(s0.nfev == 0 && s0.naccept == 0 && s0.nreject == 0 && s0.h_last == 0.0);
+    {
+        /* the method-neutral aliases (issue 15) are the same types and values */
+        const wheelset_ode_opts oo = WHEELSET_ODE_OPTS_INIT;
+        const wheelset_ode_stats os = WHEELSET_ODE_STATS_INIT;
+        const wheelset_rk45_opts *po = &oo;
+        const wheelset_rk45_stats *ps = &os;
+        assert_true(memcmp(po, &o, sizeof o) == 0 && memcmp(ps, &s0, sizeof s0) == 0);
+    }
     for (mi = 0; mi < 2; mi++) {
         const method *m = &METHODS[mi];
         double ta = 0.0, tb = 0.0, ya[2] = { 0.05, 0.0 }, yb[2] = { 0.05, 0.0 };
