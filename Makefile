@@ -4,7 +4,9 @@
 #                   src/wheelset.map and the exported symbols disagree
 #   make demo       build and run the hunting analysis of a standard wheelset
 #   make check      build and run the whole test suite (installs cmocka if needed)
-#   make install / make uninstall   (PREFIX, DESTDIR, LIBDIR, INCLUDEDIR, MANDIR, PKGCONFIGDIR)
+#   make install / make uninstall   (PREFIX, DESTDIR, LIBDIR, INCLUDEDIR, MANDIR, PKGCONFIGDIR;
+#                   CMAKEDIR, PYTHONDIR in mk/install.mk)
+#   make dist / make distcheck      release tarball (mk/dist.mk)
 #   make clean
 #   packaging targets (mk/packaging.mk): check-symbols, map, check-man,
 #   check-abi, abi-baseline, amalgamation, check-python, cross, armhf

@@ -11,9 +11,20 @@
 #   check-install  DESTDIR install, pkg-config consumer (shared, static), uninstall
 #   check-amalgamation  build/amalgamation/wheelset.c alone: demo + whole test suite
 #   check-python   the ctypes binding's tests
+#   check-cmake    the CMake package: consumers of wheelset::wheelset and
+#                  wheelset::wheelset_static against a DESTDIR install and a moved copy
+#   check-python-install  pip install --no-build-isolation (offline, venv) and
+#                  make install PYTHONDIR: the binding's tests on each copy
+#   check-debian   debian/ symbols file = src/wheelset.map, version = header
 #   check-changelog  an ABI: line per release
 #   cross          Cortex-M4 objects: .text per object, libm only
 #   armhf          armhf build, demo under qemu-arm = native demo to 1e-12
+# and after them, each timed:
+#   make distcheck the release tarball = git ls-files minus .ci/; make check,
+#                  make install, make clean in the unpacked copy
+#   make check-deb the .deb files from the tarball (dpkg-buildpackage, which
+#                  runs make check), lintian clean, dpkg -c, apt-get install,
+#                  pkg-config/CMake/Python/CLI consumers of the system copy, purge
 # A step whose Debian package has no installation candidate is reported as
 # SKIPPED (never silently); a tool that is missing otherwise fails the step.
 set -euo pipefail
@@ -27,9 +38,12 @@ declare -A step_pkgs=(
     [check-abi]="abigail-tools"
     [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi"
     [armhf]="gcc-arm-linux-gnueabihf libc6-dev-armhf-cross qemu-user"
+    [check-cmake]="cmake"
+    [check-python-install]="python3-venv python3-setuptools python3-wheel"
+    [check-deb]="build-essential debhelper dh-python lintian dpkg-dev cmake"
 )
 steps=(all check-header check-imports check-man check-abi check-gates check-install check-amalgamation
-       check-python check-changelog cross armhf)
+       check-python check-changelog cross armhf check-cmake check-python-install check-debian)
 
 echo "== packaging: apt-get update"
 apt-get update -qq
@@ -70,5 +84,22 @@ echo "== packaging: make packaging-check steps: ${run[*]}"
 export WHEELSET_REQUIRE_TOOLS=1 WHEELSET_AMALG_SUITE=1
 build=${BUILD:-build/ci-packaging}
 rm -rf "$build"
+t0=$(date +%s)
 make --no-print-directory -s BUILD="$build" CC="${CC:-gcc}" "${run[@]}"
-echo "== packaging: passed (${#run[@]} steps, ${#skip[@]} skipped) in $(( $(date +%s) - start )) s"
+echo "== packaging: make packaging-check: $(( $(date +%s) - t0 )) s"
+
+t0=$(date +%s)
+echo "== packaging: make distcheck"
+make --no-print-directory -s BUILD="$build" CC="${CC:-gcc}" distcheck
+echo "== packaging: make distcheck: $(( $(date +%s) - t0 )) s"
+ran=$((${#run[@]} + 1))
+if [ -n "${skip[check-deb]:-}" ]; then
+    echo "== packaging: SKIPPED check-deb: Debian package ${skip[check-deb]} has no installation candidate here"
+else
+    t0=$(date +%s)
+    echo "== packaging: make check-deb"
+    make --no-print-directory -s BUILD="$build" CC="${CC:-gcc}" DEB_OUT="$build/deb" check-deb
+    echo "== packaging: make check-deb: $(( $(date +%s) - t0 )) s (the .deb files and logs in $build/deb)"
+    ran=$((ran + 1))
+fi
+echo "== packaging: passed ($ran steps, ${#skip[@]} skipped) in $(( $(date +%s) - start )) s"

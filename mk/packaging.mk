@@ -16,7 +16,10 @@
 #   make check-gates      the checks above reject deliberately broken inputs
 #   make cross            Cortex-M4 objects (arm-none-eabi-gcc): .text sizes, libm only
 #   make armhf            armhf build; its demo under qemu-arm matches the native one
-#   make packaging-check  all of the above (what .ci/packaging.sh runs)
+#   make packaging-check  all of the above, and check-cmake, check-python-install
+#                         (mk/install.mk), check-debian (mk/dist.mk); what
+#                         .ci/packaging.sh runs, before make distcheck and
+#                         make check-deb
 # In `make check` (CHECK_EXTRA) the host-only checks run; a check whose tool
 # is missing says so and is skipped, unless WHEELSET_REQUIRE_TOOLS=1 (CI),
 # where a missing tool is an error.  With CFLAGS_EXTRA/LDFLAGS_EXTRA set
@@ -60,7 +63,8 @@ endif
 
 packaging-check: export WHEELSET_AMALG_SUITE = 1
 packaging-check: all check-header check-imports check-man check-abi check-gates check-install \
-                 check-amalgamation check-python check-changelog cross armhf
+                 check-amalgamation check-python check-changelog cross armhf \
+                 check-cmake check-python-install check-debian
 
 map:
 	@sh scripts/update-map.sh include/wheelset.h $(MAPFILE)

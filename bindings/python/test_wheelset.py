@@ -61,6 +61,19 @@ class TestLibrary(unittest.TestCase):
         bound = set(ws._c) | set('rhs_' + n for n in ws._BUILTIN_RHS)
         self.assertEqual(sorted(names - bound), [], 'header functions the binding lacks')
 
+    def test_version_is_the_headers(self):
+        # __version__ (the Python package's version) = WHEELSET_VERSION_*
+        header = os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                              '..', '..', 'include', 'wheelset.h')
+        if not os.path.exists(header):
+            self.skipTest('wheelset.h not found next to the binding')
+        import re
+        with open(header) as f:
+            text = f.read()
+        parts = [re.search(r'^#define WHEELSET_VERSION_%s\s+(\d+)' % p, text, re.M).group(1)
+                 for p in ('MAJOR', 'MINOR', 'PATCH')]
+        self.assertEqual(ws.__version__, '.'.join(parts))
+
     def test_everything_bound(self):
         # the binding wraps every function of the library it was written for
         self.assertEqual(ws._missing, [], 'functions missing from the library')
@@ -173,6 +186,22 @@ class TestIntegrators(unittest.TestCase):
     def test_rk4_harmonic(self):
         y = ws.rk4(lambda t, y: (y[1], -y[0]), [1.0, 0.0], 0.0, math.pi, 200)
         self.assertTrue(close(y[0], -1.0, 1e-8))
+
+    def test_rk4_X_Y_match_rk4_with_the_fields(self):
+        # the same doubles as the callback path (wheelset_rk4 + wheelset_rhs_X/_Y)
+        T = ws.period(self.m, 0.05)
+        y = ws.rk4_X(self.m, [0.05, 0.0], 0.0, T, 500)
+        self.assertEqual(y, ws.rk4('X', [0.05, 0.0], 0.0, T, 500, model=self.m))
+        q = ws.rk4_Y(self.m, [0.0, 0.0, 0.05, 0.0], 0.0, T, 500)
+        self.assertEqual(q, ws.rk4('Y', [0.0, 0.0, 0.05, 0.0], 0.0, T, 500, model=self.m))
+        # the orbit closes after the exact period (RK4 error at 500 steps)
+        self.assertLess(math.hypot(y[0] - 0.05, y[1]), 1e-8)
+        with self.assertRaises(ValueError):
+            ws.rk4_X(self.m, [0.05, 0.0, 0.0], 0.0, T, 10)
+        with self.assertRaises(ValueError):
+            ws.rk4_Y(self.m, [0.05, 0.0], 0.0, T, 10)
+        with self.assertRaises(ws.DomainError):
+            ws.rk4_X(self.m, [1.5, 0.0], 0.0, T, 10)
 
     def test_rk45_python_callback(self):
         calls = []

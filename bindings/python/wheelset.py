@@ -1,9 +1,12 @@
 """wheelset - Python binding of libwheelset (ctypes, standard library only).
 
 Loads the shared library by its soname, libwheelset.so.1 (the runtime name,
-not the development symlink libwheelset.so), from the dynamic loader's
-search path, or from a directory named by WHEELSET_LIBRARY_PATH, or the file
-named by WHEELSET_LIBRARY.  Every C function that returns an error code is
+not the development symlink libwheelset.so): the file named by
+WHEELSET_LIBRARY, else the one in the directory named by
+WHEELSET_LIBRARY_PATH, else the dynamic loader's search path (ldconfig's
+cache, LD_LIBRARY_PATH), else the library directory `make install` wrote
+into the installed copy of this module (_CONFIGURED_LIBDIR), else what
+ctypes.util.find_library('wheelset') finds.  Every C function that returns an error code is
 wrapped so that a failure raises WheelsetError (a subclass per code) whose
 message is wheelset_strerror's; outputs come back as return values.
 
@@ -56,9 +59,12 @@ __all__ = [
     'domain', 'apex_curve', 'base_curve', 'saddles',
     'invariant', 'period', 'wavelength', 'max_amplitude', 'equivalent_conicity',
     'kinematic_conicity',
-    'rk4', 'rk45', 'dop853', 'Stepper',
+    'rk4', 'rk4_X', 'rk4_Y', 'rk45', 'dop853', 'Stepper',
 ]
 
+# the library release this binding is written for (= wheelset.h's
+# WHEELSET_VERSION_*; test_wheelset.py checks it; pyproject.toml reads it)
+__version__ = '1.1.0'
 SONAME = 'libwheelset.so.1'
 ABI_MAJOR = 1
 
@@ -80,12 +86,39 @@ DOMAIN_REGULAR = 8
 DOMAIN_PHYSICAL = DOMAIN_TANGENT | DOMAIN_APEX | DOMAIN_BASE
 
 
+# the installed library's directory: `make install` writes its LIBDIR here
+# (pip install and the source tree keep None)
+_CONFIGURED_LIBDIR = None
+
+
 def _load():
     path = os.environ.get('WHEELSET_LIBRARY')
     if not path:
         d = os.environ.get('WHEELSET_LIBRARY_PATH')
-        path = os.path.join(d, SONAME) if d else SONAME
-    return ctypes.CDLL(path)
+        path = os.path.join(d, SONAME) if d else None
+    if path:
+        return ctypes.CDLL(path)
+    errors = []
+    try:
+        return ctypes.CDLL(SONAME)
+    except OSError as e:
+        errors.append(str(e))
+    if _CONFIGURED_LIBDIR:
+        try:
+            return ctypes.CDLL(os.path.join(_CONFIGURED_LIBDIR, SONAME))
+        except OSError as e:
+            errors.append(str(e))
+    from ctypes import util as ctypes_util
+    found = ctypes_util.find_library('wheelset')
+    if found and os.path.dirname(found):
+        # a path (from the linker's search): the runtime name next to it
+        found = os.path.join(os.path.dirname(found), SONAME)
+        try:
+            return ctypes.CDLL(found)
+        except OSError as e:
+            errors.append(str(e))
+    raise OSError('libwheelset: %s not found (%s); install libwheelset, or set '
+                  'WHEELSET_LIBRARY_PATH to its directory' % (SONAME, '; '.join(errors)))
 
 
 _lib = _load()
@@ -352,6 +385,8 @@ for _name, _res, _args in [
     ('rk4_work_len', _SZ, (_SZ,)),
     ('rk4_step', _I, (_RHS, _VP, _SZ, _D, _D, _PD, _PD)),
     ('rk4', _I, (_RHS, _VP, _SZ, _D, _D, _SZ, _PD, _PD)),
+    ('rk4_X', _I, (_P(Model), _D, _D, _SZ, _PD)),
+    ('rk4_Y', _I, (_P(Model), _D, _D, _SZ, _PD)),
     ('rk45_work_len', _SZ, (_SZ,)),
     ('rk45', _I, (_RHS, _VP, _SZ, _PD, _D, _PD, _P(Rk45Opts), _PD, _P(Rk45Stats))),
     ('rk45_init', _I, (_RHS, _VP, _SZ, _D, _PD, _D, _P(Rk45Opts), _PD, _SZ)),
@@ -724,6 +759,26 @@ def _adaptive(method, f, y0, t0, t_end, model, rtol, atol, h_init, h_min, h_max,
                      work, ctypes.byref(stats))
     rhs.check(rc, method)
     return t.value, list(y), stats
+
+
+def rk4_X(m, y0, t0, t1, nsteps):
+    """RK4 of the field X in C without a callback (wheelset_rk4_X, since 1.1):
+    y0 = (psi, theta), nsteps (>= 1) steps from t0 to t1 [s]; returns y(t1),
+    the same doubles as rk4('X', y0, t0, t1, nsteps, model=m)."""
+    y = _vec(y0, 'y0', 2)
+    _call('rk4_X', _model(m), _real(t0, 't0'), _real(t1, 't1'),
+          _int(nsteps, 'nsteps', 1, _SIZE_MAX), y)
+    return list(y)
+
+
+def rk4_Y(m, q0, t0, t1, nsteps):
+    """RK4 of the field Y in C without a callback (wheelset_rk4_Y, since 1.1):
+    q0 = (x/d, phi, psi, theta); returns q(t1), the same doubles as
+    rk4('Y', q0, t0, t1, nsteps, model=m)."""
+    q = _vec(q0, 'q0', 4)
+    _call('rk4_Y', _model(m), _real(t0, 't0'), _real(t1, 't1'),
+          _int(nsteps, 'nsteps', 1, _SIZE_MAX), q)
+    return list(q)
 
 
 def rk45(f, y0, t0, t_end, model=None, rtol=1e-6, atol=1e-6, h_init=0.0, h_min=0.0,
