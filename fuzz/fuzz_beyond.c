@@ -7,7 +7,9 @@
  * non-finite or non-physical input (the geometry functions exactly when
  * wheelset_model_from_geometry refuses), EDOMAIN for a psi outside the chart,
  * for |A| clearly above A_max and for V = 0; wheelset_period succeeds at
- * A_max; wheelset_max_amplitude fails with EINVAL only. */
+ * A_max; wheelset_max_amplitude fails with EINVAL, or EDOMAIN only for a
+ * model far outside the documented box (no verifiable positive amplitude,
+ * e.g. h > 1e20 where h^2 overflows). */
 #include "fuzz_common.h"
 
 typedef struct ctx {
@@ -63,14 +65,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fprintf(stderr, "model (%.17g, %.17g, %.17g, %.17g)%s, geometry (%.17g, %.17g, %.17g, %.17g, %.17g)\n",
                 c.m.h, c.m.k, c.m.l, c.m.V, c.mp ? "" : " (NULL)", c.g.R, c.g.alpha, c.g.r, c.g.d, c.g.v);
     {
-        /* one call only: it can take 0.1 s (FINDINGS.md F7) */
+        /* one call only: up to ~1 ms (FINDINGS.md F7, fixed) */
         unsigned char out[FZ_OUT_MAX];
         rc_amax = fz_run_out("wheelset_max_amplitude", f_max_amplitude, &c, 1, 0, 0, out);
         if (rc_amax == WHEELSET_OK)
             memcpy(&amax, out, sizeof amax);
     }
-    need(rc_amax == WHEELSET_OK || rc_amax == WHEELSET_EINVAL,
-         "wheelset_max_amplitude", "documented to fail with EINVAL only", rc_amax);
+    need(rc_amax == WHEELSET_OK || rc_amax == WHEELSET_EINVAL || rc_amax == WHEELSET_EDOMAIN,
+         "wheelset_max_amplitude", "documented to fail with EINVAL or EDOMAIN", rc_amax);
+    if (rc_amax == WHEELSET_EDOMAIN) { /* never inside the box of wheelset_period */
+        double kl = c.m.k - 1.0 + c.m.l;
+        need(!(c.m.h >= 1e-8 && c.m.h <= 1e3 && c.m.l >= 0.0 && c.m.l <= 1.0 - 1e-15
+               && kl >= 1e-15 && kl <= 1e6),
+             "wheelset_max_amplitude", "EDOMAIN for a model inside the documented box", rc_amax);
+    }
     need(mvalid == (rc_amax != WHEELSET_EINVAL), "wheelset_max_amplitude",
          "EINVAL exactly for a NULL or non-physical model", rc_amax);
     if (rc_amax == WHEELSET_OK) {

@@ -675,8 +675,8 @@ WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, doubl
  * within rounding of zero are decided in double-double).  Bounded work: a
  * bisection on the bit patterns (at most 63 steps) of the predicate of
  * wheelset_period (at most 208 orbit evaluations each).  Errors: EINVAL
- * (NULL, non-physical m), EDOMAIN (no positive amplitude qualifies; not seen
- * for a physical model).
+ * (NULL, non-physical m), EDOMAIN (no verifiable positive amplitude: only
+ * for models far outside the box of wheelset_period, e.g. h > 1e20).
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
 

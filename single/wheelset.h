@@ -708,8 +708,8 @@ WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, doubl
  * within rounding of zero are decided in double-double).  Bounded work: a
  * bisection on the bit patterns (at most 63 steps) of the predicate of
  * wheelset_period (at most 208 orbit evaluations each).  Errors: EINVAL
- * (NULL, non-physical m), EDOMAIN (no positive amplitude qualifies; not seen
- * for a physical model).
+ * (NULL, non-physical m), EDOMAIN (no verifiable positive amplitude: only
+ * for models far outside the box of wheelset_period, e.g. h > 1e20).
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
 
@@ -3163,8 +3163,14 @@ static inline ws_dd ws_dd_x_minus_atan(ws_dd x)
 
 #define WS_PI 3.14159265358979323846
 
-/* Below this |A| the period is 2 pi/omega to rounding (A^2 < 1e-40). */
+/* Below this |A| the period may be 2 pi/omega to rounding (A^2 < 1e-40;
+ * see ws_amplitude_negligible). */
 #define WS_TINY_AMPLITUDE 1e-20
+/* Below this A the bisection of wheelset_max_amplitude takes an orbit as
+ * physical without evaluating it (sin^2 A would underflow); above, every
+ * bisection step evaluates the predicate, so A_max can be tiny (k - 1 + l
+ * = 1e59: A_max ~ 1e-33). */
+#define WS_UNSEEN_AMPLITUDE 1e-150
 /* Relative agreement of two successive trapezoidal sums (N and 2N
  * intervals).  The convergence is geometric in N, so the error of the 2N sum
  * is about the square of this difference (see wheelset_period). */
@@ -4112,10 +4118,41 @@ static double ws_period_scaled0(const wheelset_model *m)
 }
 
 /* |V| T for any finite A (negative A: the orbit of |A|). */
+/*
+ * True when |V| T(A) equals the linear |V| T(0) to rounding: A below
+ * WS_TINY_AMPLITUDE and c A^2 < 1e-17, c = |3 mu/omega^2 + nu|/8 the
+ * relative A^2 coefficient of T(A)/T(0) ((3.3.105): (2 pi/T)^2 =
+ * omega^2 + (3 mu + nu omega^2) A^2/4 + ...), with mu/omega^2 and nu the
+ * closed forms of wheelset_cubic_coeffs.  An absolute threshold alone is
+ * not enough: with 1 - l = 1e-15 and h = 1e3, c reaches 1e27.
+ */
+static int ws_amplitude_negligible(const wheelset_model *m, double a)
+{
+    double h2 = m->h * m->h, one_l = 1.0 - m->l, kl = ws_kl(m), muw, nu, c;
+    if (a == 0.0)
+        return 1;
+    if (!(a < WS_TINY_AMPLITUDE))
+        return 0;
+    muw = 1.0 / one_l - 1.0 / 6.0 + (1.0 - 2.0 * m->l) / (2.0 * kl);
+    nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * m->l) / kl;
+    c = 0.125 * fabs(3.0 * muw + nu);
+    return c * a * a < 1e-17; /* false for a non-finite c */
+}
+
 static int ws_period_any(const wheelset_model *m, double A, double *VT)
 {
     double a = fabs(A);
-    if (a < WS_TINY_AMPLITUDE) {
+    if (ws_amplitude_negligible(m, a)) {
+        /* the orbit must still be physical where that can be evaluated (so
+         * that EDOMAIN above A_max holds for a tiny A_max too) */
+        if (a >= WS_UNSEEN_AMPLITUDE) {
+            ws_orbit o;
+            ws_orbit_dd dd;
+            ws_samples smp;
+            int rc = ws_orbit_physical(m, a, &o, &dd, &smp);
+            if (rc != WHEELSET_OK)
+                return rc;
+        }
         *VT = ws_period_scaled0(m);
         return WHEELSET_OK;
     }
@@ -4234,8 +4271,11 @@ int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda)
  * to tangency, where the period grows like log(1/W(A)).
  * Accuracy: tests/test_edges.c and tests/test_period_ref.c (independent
  * high-precision boundaries).  Work: at most 63 x 208 orbit points.
- * Special cases: EDOMAIN if no positive amplitude qualifies (not seen for a
- * physical model: the origin is inside the physical region).
+ * Special cases: EDOMAIN if no positive amplitude can be verified: only far
+ * outside the documented box (e.g. h > 1e20, where h^2 overflows and the
+ * result would lie below WS_UNSEEN_AMPLITUDE, where the bisection does not
+ * evaluate the predicate).  The period's shortcut T(A) = T(0) applies only
+ * where the A^2 term is below 1e-17 relative (ws_amplitude_negligible).
  * Errors: EINVAL for NULL or a non-physical model.
  */
 int wheelset_max_amplitude(const wheelset_model *m, double *A_max)
@@ -4256,13 +4296,18 @@ int wheelset_max_amplitude(const wheelset_model *m, double *A_max)
          * their representations, so at most 63 steps reach adjacent doubles */
         while (hi.u - lo.u > 1u) {
             mid.u = lo.u + (hi.u - lo.u) / 2u;
-            if (mid.d < WS_TINY_AMPLITUDE || ws_orbit_physical(m, mid.d, &o, &dd, &smp) == WHEELSET_OK)
+            if (mid.d < WS_UNSEEN_AMPLITUDE || ws_orbit_physical(m, mid.d, &o, &dd, &smp) == WHEELSET_OK)
                 lo.u = mid.u;
             else
                 hi.u = mid.u;
         }
     }
     if (!(lo.d > 0.0))
+        return WHEELSET_EDOMAIN;
+    /* below WS_UNSEEN_AMPLITUDE the bisection took the orbit as physical
+     * unseen (its predicate could underflow): a result there (only far
+     * outside the documented box, e.g. h > 1e20) cannot be verified */
+    if (lo.d < WS_UNSEEN_AMPLITUDE)
         return WHEELSET_EDOMAIN;
     *A_max = lo.d;
     return WHEELSET_OK;
@@ -4342,6 +4387,7 @@ int wheelset_kinematic_conicity(const wheelset_geometry *g, double A, double *ga
 #undef WS_QUAD_TOL
 #undef WS_SINH_LAMBDA
 #undef WS_TINY_AMPLITUDE
+#undef WS_UNSEEN_AMPLITUDE
 
 /* ======================================================== src/phase.c */
 /* phase.c - the phase plane of X: domain classification, the apex and

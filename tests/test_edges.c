@@ -256,6 +256,21 @@ static void test_apex_curve_is_separatrix_for_l0(void **state)
                   worst);
 }
 
+/* Found by fuzz_beyond in CI (corpus regress-I11-amax-h-huge): a model far
+ * outside the box (h = 3.8e262: h^2 overflows) got an A_max below 1e-20 from
+ * the part of the bisection that does not evaluate the predicate, at which
+ * wheelset_period then failed.  Now no amplitude is verifiable: EDOMAIN. */
+static void test_far_outside_the_box(void **state)
+{
+    wheelset_model m = { 3.8226277637505125e+262, 1.445322401022856e+214, -1.53564453125,
+                         -7.974609375 };
+    double Am = -1.0;
+    (void)state;
+    assert_int_equal(wheelset_model_check(&m), WHEELSET_OK);
+    assert_int_equal(wheelset_max_amplitude(&m, &Am), WHEELSET_EDOMAIN);
+    assert_true(Am == -1.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -265,6 +280,7 @@ int main(void)
         cmocka_unit_test(test_not_closed),
         cmocka_unit_test(test_linear_limits),
         cmocka_unit_test(test_apex_curve_is_separatrix_for_l0),
+        cmocka_unit_test(test_far_outside_the_box),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
