@@ -819,6 +819,17 @@ static inline double ws_kl(const wheelset_model *m)
     return m->l >= 0.5 ? m->k - (1.0 - m->l) : (m->k - 1.0) + m->l;
 }
 
+/* mu/omega^2 and nu of the corrected field (3.2.16), closed forms derived
+ * with sympy (tests/derive/cubic_coeffs.py); one_l = 1 - l, kl = k - 1 + l
+ * (ws_kl), h2 = h^2.  Shared by wheelset_cubic_coeffs and the period's
+ * small-amplitude test. */
+static inline void ws_mu_nu(double l, double one_l, double kl, double h2, double *mu_over_omega2,
+                            double *nu)
+{
+    *mu_over_omega2 = 1.0 / one_l - 1.0 / 6.0 + (1.0 - 2.0 * l) / (2.0 * kl);
+    *nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
+}
+
 /* 1 - cos x = 2 sin^2(x/2), without cancellation. */
 static inline double ws_one_minus_cos(double x)
 {
@@ -1071,7 +1082,7 @@ int wheelset_omega_lorant(const wheelset_geometry *g, double *omega)
 int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *c)
 {
     wheelset_cubic out;
-    double h2, one_l, kl, l, V;
+    double h2, one_l, kl, l, V, muw;
     if (wheelset_model_check(m) != WHEELSET_OK || !c)
         return WHEELSET_EINVAL;
     h2 = m->h * m->h;
@@ -1087,8 +1098,8 @@ int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *c)
     out.b30 = V * ((2.0 + 3.0 * h2) * one_l + 3.0) / (6.0 * one_l * one_l);
     out.b12 = V * (h2 * kl - 2.0) / (2.0 * h2 * kl * one_l * one_l);
     out.omega2 = V * V / (h2 * kl * one_l * one_l);
-    out.mu = out.omega2 * (1.0 / one_l - 1.0 / 6.0 + (1.0 - 2.0 * l) / (2.0 * kl));
-    out.nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
+    ws_mu_nu(l, one_l, kl, h2, &muw, &out.nu);
+    out.mu = out.omega2 * muw;
     {
         const double v[9] = { out.a01, out.b10, out.a03, out.a21, out.b30,
                               out.b12, out.omega2, out.mu, out.nu };
@@ -1137,7 +1148,7 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
 {
     ws_state s;
     wheelset_contact out;
-    double h, hW, N, oc, xs, xd, tg, tp;
+    double h, hW, N, oc, kl, xs, xd, tg, tp;
     int rc;
     if (!c)
         return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
@@ -1151,14 +1162,15 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
      * 1 - cos theta cos psi = (1 - cos psi) + cos psi (1 - cos theta):
      * no term larger than the geometry makes N */
     oc = s.upsi + s.cpsi * s.uth;
-    N = ((1.0 - m->l) - h * h * ws_kl(m)) - (1.0 + h * h) * oc;
+    kl = ws_kl(m);
+    N = ((1.0 - m->l) - h * h * kl) - (1.0 + h * h) * oc;
     out.y = s.sth * N / hW;
     /* z = (cos psi W^2 - cos theta N)/(h W), expanded so that no two large
      * terms cancel (for small h the naive form loses ~1.5 digits):
      * cos psi sin^2 theta + h^2 (cos theta (k - 1 + l + 1 - cos theta
      * cos psi) - sin^2 psi/cos psi) + l cos theta. */
     out.z = (s.cpsi * s.sth * s.sth
-             + h * h * (s.cth * (ws_kl(m) + oc) - s.spsi * s.spsi / s.cpsi) + m->l * s.cth) / hW;
+             + h * h * (s.cth * (kl + oc) - s.spsi * s.spsi / s.cpsi) + m->l * s.cth) / hW;
     ws_contact_chi(m, &s, &out.chi_l, &out.chi_r);
     xs = (1.0 + h * h) * s.spsi * s.sth / hW;
     xd = -s.spsi * N / s.cW2;
@@ -3633,7 +3645,7 @@ static int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, do
     double n, s2, st, kGc2, Gc2, D, Sig, mA, mB, v;
     cp = cos(psi);
     sp = sin(psi);
-    up = ws_one_minus_cos(psi);
+    up = sp * sp / (1.0 + cp); /* 1 - cos psi, psi in [0, pi/2) */
     sx = sin(x);
     cx = cos(x);
     sig = 2.0 * sx * cx * (o->sA * cp + o->cA * sp);
@@ -3823,7 +3835,7 @@ static int ws_min_margin(const ws_orbit *o, double a, double b)
  */
 static int ws_refine_margin(const ws_orbit *o, const double marg[WS_NSAMPLE + 1], double step)
 {
-    double probe, e, pm[WS_CUSP_PROBES + 2], pe[WS_CUSP_PROBES + 2];
+    double probe, e, pm[WS_CUSP_PROBES + 1], pe[WS_CUSP_PROBES + 1];
     int s, smin = 1, rc, j, jmin = 0;
     /* the dip beside the turning point: its location ~ (slope of |Sigma|)/
      * (2 x curvature of the margin) can be at any scale, so probe eps =
@@ -3844,17 +3856,13 @@ static int ws_refine_margin(const ws_orbit *o, const double marg[WS_NSAMPLE + 1]
         if (j >= jmin + 2)
             break;
     }
-    pe[j < WS_CUSP_PROBES ? j + 1 : WS_CUSP_PROBES + 1] = 0.0;
-    if (jmin + 1 > j)
-        pe[jmin + 1] = 0.0;
-    rc = ws_min_margin(o, pe[jmin + 1], jmin == 0 ? step : pe[jmin - 1]);
+    /* between the neighbouring probes (0 below the last one, step above
+     * the first: [step, 2 step] is searched below when sample 1 is the
+     * smallest) */
+    rc = ws_min_margin(o, jmin < WS_CUSP_PROBES ? pe[jmin + 1] : 0.0,
+                       jmin == 0 ? step : pe[jmin - 1]);
     if (rc != WHEELSET_OK)
         return rc;
-    if (jmin == 0) {
-        rc = ws_min_margin(o, 0.25 * step, step);
-        if (rc != WHEELSET_OK)
-            return rc;
-    }
     for (s = 2; s <= WS_NSAMPLE; s++)
         if (marg[s] < marg[smin])
             smin = s;
@@ -3939,8 +3947,7 @@ static int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_
 /* One Gauss-Kronrod 7-15 panel [a, b] of the integrand in the variable t:
  * eps = lam sinh t (lam > 0) or eps = t (lam = 0); *res = the Kronrod sum,
  * *err = |Kronrod - Gauss|. */
-static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double *res, double *err,
-                   long *nodes)
+static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double *res, double *err)
 {
     double c = 0.5 * (a + b), hw = 0.5 * (b - a), rk = 0.0, rg = 0.0;
     int j, s, rc;
@@ -3959,7 +3966,6 @@ static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double *re
                 rg += ws_wg[j / 2] * f;
             else if (j == 7)
                 rg += ws_wg[3] * f;
-            ++*nodes;
         }
     }
     *res = rk * hw;
@@ -3977,7 +3983,7 @@ static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double *re
  * (the Kronrod sum's own error is then far smaller, degree 23 against 13),
  * at most WS_GK_PANELS panels (15 nodes each): ENOCONV beyond.
  */
-static int ws_period_gk(const ws_orbit *o, double lam, double *I, long *nodes)
+static int ws_period_gk(const ws_orbit *o, double lam, double *I)
 {
     double pa[WS_GK_PANELS], pb[WS_GK_PANELS], pr[WS_GK_PANELS], pe[WS_GK_PANELS];
     double top = lam > 0.0 ? asinh(0.5 * WS_PI / lam) : 0.5 * WS_PI, tot, etot;
@@ -3985,7 +3991,7 @@ static int ws_period_gk(const ws_orbit *o, double lam, double *I, long *nodes)
     for (i = 0; i < np; i++) {
         pa[i] = top * (double)i / (double)np;
         pb[i] = i + 1 == np ? top : top * (double)(i + 1) / (double)np;
-        rc = ws_gk15(o, lam, pa[i], pb[i], &pr[i], &pe[i], nodes);
+        rc = ws_gk15(o, lam, pa[i], pb[i], &pr[i], &pe[i]);
         if (rc != WHEELSET_OK)
             return rc;
     }
@@ -4008,9 +4014,9 @@ static int ws_period_gk(const ws_orbit *o, double lam, double *I, long *nodes)
             pa[np] = mid;
             pb[np] = pb[worst];
             pb[worst] = mid;
-            rc = ws_gk15(o, lam, pa[worst], pb[worst], &pr[worst], &pe[worst], nodes);
+            rc = ws_gk15(o, lam, pa[worst], pb[worst], &pr[worst], &pe[worst]);
             if (rc == WHEELSET_OK)
-                rc = ws_gk15(o, lam, pa[np], pb[np], &pr[np], &pe[np], nodes);
+                rc = ws_gk15(o, lam, pa[np], pb[np], &pr[np], &pe[np]);
             if (rc != WHEELSET_OK)
                 return rc;
             np++;
@@ -4023,19 +4029,61 @@ static int ws_period_gk(const ws_orbit *o, double lam, double *I, long *nodes)
 }
 
 /*
- * |V| T of the orbit through (A, 0), A > 0 (a function of h, k, l only), and
- * the number of integrand nodes used.  EDOMAIN when the orbit is not closed
- * inside the physical region (ws_orbit_physical, the predicate of
- * wheelset_max_amplitude), ENOCONV when the quadrature does not settle
- * (not seen below A_max; see wheelset_period).
+ * The trapezoidal rule on [0, pi/2] for the quarter period: the 8-interval
+ * sum from the predicate's samples and its 4-interval subset, then the
+ * intervals halved (old nodes reused) until two sums agree to WS_QUAD_TOL;
+ * WHEELSET_ENOCONV when that needs more than WS_QUAD_NMAX intervals.
  */
-static int ws_period_scaled(const wheelset_model *m, double A, double *VT, long *nodes)
+static int ws_period_trapezoid(const ws_orbit *o, const ws_samples *smp, double *I)
+{
+    double ends = 0.5 * (smp->f0 + smp->ftop), sum = 0.0, sum4 = 0.0, Mold, Mnew, f;
+    double step = 0.5 * WS_PI / (double)WS_NSAMPLE;
+    long N = WS_NSAMPLE, j, t = WS_NSAMPLE - 1; /* t: next row of ws_nodes */
+    int rc;
+    for (j = 1; j < N; j++) {
+        sum += smp->f[j - 1];
+        if (j % 2 == 0)
+            sum4 += smp->f[j - 1];
+    }
+    Mold = 2.0 * step * (ends + sum4);
+    Mnew = step * (ends + sum);
+    while (!(fabs(Mnew - Mold) <= WS_QUAD_TOL * Mnew)) {
+        long N2 = 2 * N;
+        double step2 = 0.5 * WS_PI / (double)N2;
+        if (N2 > WS_QUAD_NMAX)
+            return WHEELSET_ENOCONV;
+        for (j = 1; j < N2; j += 2) {
+            if (t < WS_NTABLE) {
+                rc = ws_orbit_node3(o, ws_nodes[t][0], ws_nodes[t][1], ws_nodes[t][2], &f, NULL);
+                t++;
+            } else {
+                rc = ws_orbit_node(o, (double)j * step2, &f, NULL);
+            }
+            if (rc != WHEELSET_OK)
+                return rc;
+            sum += f;
+        }
+        Mold = Mnew;
+        Mnew = step2 * (ends + sum);
+        N = N2;
+    }
+    *I = Mnew;
+    return WHEELSET_OK;
+}
+
+/*
+ * |V| T of the orbit through (A, 0), A > 0 (a function of h, k, l only).
+ * EDOMAIN when the orbit is not closed inside the physical region
+ * (ws_orbit_physical, the predicate of wheelset_max_amplitude), ENOCONV
+ * when the adaptive rule does not settle (not seen below A_max; see
+ * wheelset_period).
+ */
+static int ws_period_scaled(const wheelset_model *m, double A, double *VT)
 {
     ws_orbit o;
     ws_orbit_dd dd;
     ws_samples smp;
-    double sum, sum4, Mold, Mnew, step, f, ends, rho, lam, lamt, I;
-    long N, j, t, count = WS_NSAMPLE + 1;
+    double rho, lam, lamt, I;
     int rc = ws_orbit_physical(m, A, &o, &dd, &smp);
     if (rc != WHEELSET_OK)
         return rc;
@@ -4052,62 +4100,15 @@ static int ws_period_scaled(const wheelset_model *m, double A, double *VT, long 
     if (lamt < lam)
         lam = lamt;
     if (lam < WS_SINH_LAMBDA) {
-        rc = ws_period_gk(&o, lam, &I, &count);
-        if (rc != WHEELSET_OK)
-            return rc;
-        *VT = 4.0 * I;
-        if (nodes)
-            *nodes = count;
-        return WHEELSET_OK;
+        rc = ws_period_gk(&o, lam, &I);
+    } else {
+        rc = ws_period_trapezoid(&o, &smp, &I);
+        if (rc == WHEELSET_ENOCONV) /* not settled: the adaptive rule, in eps */
+            rc = ws_period_gk(&o, 0.0, &I);
     }
-    /* trapezoidal rule on [0, pi/2] with 8 intervals, and its 4-interval
-     * subset */
-    ends = 0.5 * (smp.f0 + smp.ftop);
-    N = WS_NSAMPLE;
-    step = 0.5 * WS_PI / (double)N;
-    sum = 0.0;
-    sum4 = 0.0;
-    for (j = 1; j < N; j++) {
-        sum += smp.f[j - 1];
-        if (j % 2 == 0)
-            sum4 += smp.f[j - 1];
-    }
-    Mold = 2.0 * step * (ends + sum4);
-    Mnew = step * (ends + sum);
-    /* halve the intervals (the old nodes are reused) until two sums agree */
-    t = N - 1; /* next row of ws_nodes */
-    while (!(fabs(Mnew - Mold) <= WS_QUAD_TOL * Mnew)) {
-        long N2 = 2 * N;
-        double step2 = 0.5 * WS_PI / (double)N2;
-        if (N2 > WS_QUAD_NMAX) {
-            /* not settled: the adaptive rule, in eps itself */
-            rc = ws_period_gk(&o, 0.0, &I, &count);
-            if (rc != WHEELSET_OK)
-                return rc;
-            *VT = 4.0 * I;
-            if (nodes)
-                *nodes = count;
-            return WHEELSET_OK;
-        }
-        for (j = 1; j < N2; j += 2) {
-            if (t < WS_NTABLE) {
-                rc = ws_orbit_node3(&o, ws_nodes[t][0], ws_nodes[t][1], ws_nodes[t][2], &f, NULL);
-                t++;
-            } else {
-                rc = ws_orbit_node(&o, (double)j * step2, &f, NULL);
-            }
-            if (rc != WHEELSET_OK)
-                return rc;
-            sum += f;
-            count++;
-        }
-        Mold = Mnew;
-        Mnew = step2 * (ends + sum);
-        N = N2;
-    }
-    *VT = 4.0 * Mnew;
-    if (nodes)
-        *nodes = count;
+    if (rc != WHEELSET_OK)
+        return rc;
+    *VT = 4.0 * I;
     return WHEELSET_OK;
 }
 
@@ -4128,13 +4129,12 @@ static double ws_period_scaled0(const wheelset_model *m)
  */
 static int ws_amplitude_negligible(const wheelset_model *m, double a)
 {
-    double h2 = m->h * m->h, one_l = 1.0 - m->l, kl = ws_kl(m), muw, nu, c;
+    double muw, nu, c;
     if (a == 0.0)
         return 1;
     if (!(a < WS_TINY_AMPLITUDE))
         return 0;
-    muw = 1.0 / one_l - 1.0 / 6.0 + (1.0 - 2.0 * m->l) / (2.0 * kl);
-    nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * m->l) / kl;
+    ws_mu_nu(m->l, 1.0 - m->l, ws_kl(m), m->h * m->h, &muw, &nu);
     c = 0.125 * fabs(3.0 * muw + nu);
     return c * a * a < 1e-17; /* false for a non-finite c */
 }
@@ -4156,7 +4156,7 @@ static int ws_period_any(const wheelset_model *m, double A, double *VT)
         *VT = ws_period_scaled0(m);
         return WHEELSET_OK;
     }
-    return ws_period_scaled(m, a, VT, NULL);
+    return ws_period_scaled(m, a, VT);
 }
 
 /*

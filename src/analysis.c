@@ -88,7 +88,7 @@ int wheelset_omega_lorant(const wheelset_geometry *g, double *omega)
 int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *c)
 {
     wheelset_cubic out;
-    double h2, one_l, kl, l, V;
+    double h2, one_l, kl, l, V, muw;
     if (wheelset_model_check(m) != WHEELSET_OK || !c)
         return WHEELSET_EINVAL;
     h2 = m->h * m->h;
@@ -104,8 +104,8 @@ int wheelset_cubic_coeffs(const wheelset_model *m, wheelset_cubic *c)
     out.b30 = V * ((2.0 + 3.0 * h2) * one_l + 3.0) / (6.0 * one_l * one_l);
     out.b12 = V * (h2 * kl - 2.0) / (2.0 * h2 * kl * one_l * one_l);
     out.omega2 = V * V / (h2 * kl * one_l * one_l);
-    out.mu = out.omega2 * (1.0 / one_l - 1.0 / 6.0 + (1.0 - 2.0 * l) / (2.0 * kl));
-    out.nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
+    ws_mu_nu(l, one_l, kl, h2, &muw, &out.nu);
+    out.mu = out.omega2 * muw;
     {
         const double v[9] = { out.a01, out.b10, out.a03, out.a21, out.b30,
                               out.b12, out.omega2, out.mu, out.nu };

@@ -36,7 +36,7 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
 {
     ws_state s;
     wheelset_contact out;
-    double h, hW, N, oc, xs, xd, tg, tp;
+    double h, hW, N, oc, kl, xs, xd, tg, tp;
     int rc;
     if (!c)
         return WHEELSET_EINVAL; /* a NULL output first, as wheelset_domain */
@@ -50,14 +50,15 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
      * 1 - cos theta cos psi = (1 - cos psi) + cos psi (1 - cos theta):
      * no term larger than the geometry makes N */
     oc = s.upsi + s.cpsi * s.uth;
-    N = ((1.0 - m->l) - h * h * ws_kl(m)) - (1.0 + h * h) * oc;
+    kl = ws_kl(m);
+    N = ((1.0 - m->l) - h * h * kl) - (1.0 + h * h) * oc;
     out.y = s.sth * N / hW;
     /* z = (cos psi W^2 - cos theta N)/(h W), expanded so that no two large
      * terms cancel (for small h the naive form loses ~1.5 digits):
      * cos psi sin^2 theta + h^2 (cos theta (k - 1 + l + 1 - cos theta
      * cos psi) - sin^2 psi/cos psi) + l cos theta. */
     out.z = (s.cpsi * s.sth * s.sth
-             + h * h * (s.cth * (ws_kl(m) + oc) - s.spsi * s.spsi / s.cpsi) + m->l * s.cth) / hW;
+             + h * h * (s.cth * (kl + oc) - s.spsi * s.spsi / s.cpsi) + m->l * s.cth) / hW;
     ws_contact_chi(m, &s, &out.chi_l, &out.chi_r);
     xs = (1.0 + h * h) * s.spsi * s.sth / hW;
     xd = -s.spsi * N / s.cW2;

@@ -65,6 +65,17 @@ static inline double ws_kl(const wheelset_model *m)
     return m->l >= 0.5 ? m->k - (1.0 - m->l) : (m->k - 1.0) + m->l;
 }
 
+/* mu/omega^2 and nu of the corrected field (3.2.16), closed forms derived
+ * with sympy (tests/derive/cubic_coeffs.py); one_l = 1 - l, kl = k - 1 + l
+ * (ws_kl), h2 = h^2.  Shared by wheelset_cubic_coeffs and the period's
+ * small-amplitude test. */
+static inline void ws_mu_nu(double l, double one_l, double kl, double h2, double *mu_over_omega2,
+                            double *nu)
+{
+    *mu_over_omega2 = 1.0 / one_l - 1.0 / 6.0 + (1.0 - 2.0 * l) / (2.0 * kl);
+    *nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
+}
+
 /* 1 - cos x = 2 sin^2(x/2), without cancellation. */
 static inline double ws_one_minus_cos(double x)
 {
