@@ -830,13 +830,6 @@ static inline void ws_mu_nu(double l, double one_l, double kl, double h2, double
     *nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
 }
 
-/* 1 - cos x = 2 sin^2(x/2), without cancellation. */
-static inline double ws_one_minus_cos(double x)
-{
-    double s = sin(0.5 * x);
-    return 2.0 * s * s;
-}
-
 /* n(c) = k c^2 - c + l at c = cos psi, given u = 1 - cos psi as well:
  * for c >= 1/2 as n = (k - 1 + l) + u (1 - 2k + k u), for c < 1/2 as
  * (k c - 1) c + l (there the first form's terms, ~k, cancel to ~l).
@@ -3401,7 +3394,7 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
     o->A = A;
     o->cA = cos(A);
     o->sA = sin(A);
-    o->uA = ws_one_minus_cos(A);
+    o->uA = o->sA * o->sA / (1.0 + o->cA); /* 1 - cos A, as in ws_state_init */
     ahs = o->h * o->sA;
     o->P2A = (o->cA - ahs) * (o->cA + ahs);
     if (o->P2A > 0.0 && o->cA - ahs < 1e-3 * o->cA) {
@@ -4173,7 +4166,7 @@ static int ws_period_any(const wheelset_model *m, double A, double *VT)
  * terms only).  G and k - G from n(c) = k c^2 - c + l formed directly (from
  * n(cos A) near the saddle).  Every sine and cosine difference is formed
  * directly (sin(A + psi) = sin A cos psi + cos A sin psi, A - psi from
- * sin^2(eps/2), 1 - cos x = 2 sin^2(x/2)); the node trigonometry of the
+ * sin^2(eps/2), 1 - cos x = sin^2 x/(1 + cos x)); the node trigonometry of the
  * first 64 intervals is tabulated.
  * Quadrature: the integrand is an analytic, even, pi-periodic function of
  * eps, so the trapezoidal rule on [0, pi/2] converges geometrically: N = 8

@@ -76,13 +76,6 @@ static inline void ws_mu_nu(double l, double one_l, double kl, double h2, double
     *nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
 }
 
-/* 1 - cos x = 2 sin^2(x/2), without cancellation. */
-static inline double ws_one_minus_cos(double x)
-{
-    double s = sin(0.5 * x);
-    return 2.0 * s * s;
-}
-
 /* n(c) = k c^2 - c + l at c = cos psi, given u = 1 - cos psi as well:
  * for c >= 1/2 as n = (k - 1 + l) + u (1 - 2k + k u), for c < 1/2 as
  * (k c - 1) c + l (there the first form's terms, ~k, cancel to ~l).

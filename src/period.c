@@ -233,7 +233,7 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
     o->A = A;
     o->cA = cos(A);
     o->sA = sin(A);
-    o->uA = ws_one_minus_cos(A);
+    o->uA = o->sA * o->sA / (1.0 + o->cA); /* 1 - cos A, as in ws_state_init */
     ahs = o->h * o->sA;
     o->P2A = (o->cA - ahs) * (o->cA + ahs);
     if (o->P2A > 0.0 && o->cA - ahs < 1e-3 * o->cA) {
@@ -1005,7 +1005,7 @@ static int ws_period_any(const wheelset_model *m, double A, double *VT)
  * terms only).  G and k - G from n(c) = k c^2 - c + l formed directly (from
  * n(cos A) near the saddle).  Every sine and cosine difference is formed
  * directly (sin(A + psi) = sin A cos psi + cos A sin psi, A - psi from
- * sin^2(eps/2), 1 - cos x = 2 sin^2(x/2)); the node trigonometry of the
+ * sin^2(eps/2), 1 - cos x = sin^2 x/(1 + cos x)); the node trigonometry of the
  * first 64 intervals is tabulated.
  * Quadrature: the integrand is an analytic, even, pi-periodic function of
  * eps, so the trapezoidal rule on [0, pi/2] converges geometrically: N = 8
