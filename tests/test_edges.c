@@ -198,10 +198,14 @@ static void test_linear_limits(void **state)
         g.v = 1.0;
         if (wheelset_model_from_geometry(&g, &m) != WHEELSET_OK)
             continue; /* the geometry's roundings made it non-physical */
-        /* k - 1 + l of the doubles, summed in long double (k and l here lie
-         * in [2^-10, 4], so k - 1 and (k - 1) + l are exact in 64 bits):
-         * not the library's single-rounding forms */
-        kl = (double)(((long double)m.k - 1.0L) + (long double)m.l);
+        /* k - 1 + l of the doubles by Knuth's two-sum of k and l (s + err
+         * = k + l exactly; s - 1 exact where k - 1 + l is small): not the
+         * library's forms, and no long double (64-bit under valgrind) */
+        {
+            volatile double s = m.k + m.l, bb = s - m.k;
+            double err = (m.k - (s - bb)) + (m.l - bb);
+            kl = (s - 1.0) + err;
+        }
         assert_int_equal(wheelset_kinematic_conicity(&g, 0.0, &gk), WHEELSET_OK);
         assert_close(gk, m.h / (1.0 - m.l), 1e-14, 0.0);
         assert_int_equal(wheelset_wavelength(&g, 0.0, &lam), WHEELSET_OK);
