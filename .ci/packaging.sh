@@ -80,6 +80,13 @@ for s in "${steps[@]}"; do
     fi
 done
 
+# The python3-* packages above are Debian's, for /usr/bin/python3: a python3
+# earlier in PATH (pyenv's, say, with setuptools but no wheel) does not see
+# them, so the Python steps use Debian's interpreter.
+if [ -x /usr/bin/python3 ]; then
+    export PYTHON=/usr/bin/python3
+    echo "== packaging: PYTHON=$PYTHON ($("$PYTHON" --version 2>&1))"
+fi
 echo "== packaging: make packaging-check steps: ${run[*]}"
 export WHEELSET_REQUIRE_TOOLS=1 WHEELSET_AMALG_SUITE=1
 build=${BUILD:-build/ci-packaging}

@@ -31,7 +31,7 @@ lib=$(cd "$BUILD" && pwd)
 "$PYTHON" -m venv --system-site-packages "$root/venv" || die "$PYTHON -m venv (apt-get install -y python3-venv)"
 "$root/venv/bin/python" -c 'import setuptools, wheel' 2>/dev/null \
     || "$root/venv/bin/python" -c 'import setuptools, sys; sys.exit(tuple(map(int, setuptools.__version__.split(".")[:2])) < (70, 1))' \
-    || die "the venv of $PYTHON has no setuptools with bdist_wheel (Debian: apt-get install -y python3-setuptools python3-wheel)"
+    || die "the venv of $PYTHON ($("$PYTHON" -c 'import sys; print(sys.executable)' 2>/dev/null)) has no setuptools with bdist_wheel (Debian: apt-get install -y python3-setuptools python3-wheel, and PYTHON=/usr/bin/python3 if another python3 comes first in PATH)"
 cp -R bindings/python "$root/pysrc"   # pip builds in the source directory: keep the tree clean
 PIP_NO_INDEX=1 PIP_DISABLE_PIP_VERSION_CHECK=1 "$root/venv/bin/python" -m pip install -q --no-build-isolation "$root/pysrc" \
     > "$root/pip.log" 2>&1 || { cat "$root/pip.log" >&2; die "pip install --no-build-isolation ./bindings/python"; }
