@@ -22,23 +22,11 @@
 
 #include "assert_close.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define SENTINEL 0xA5
 
 /* --------------------------------------------------------- parameter sets */
-
-/* The real wheelset: R = 0.46 m, alpha = atan(1/40), r = 0.3 m, d = 0.75 m,
- * v = 30 m/s. */
-static wheelset_geometry real_geometry(void)
-{
-    wheelset_geometry g;
-    g.R = 0.46;
-    g.alpha = atan(1.0 / 40.0);
-    g.r = 0.3;
-    g.d = 0.75;
-    g.v = 30.0;
-    return g;
-}
 
 static wheelset_model mk(double h, double k, double l, double V)
 {
@@ -306,7 +294,7 @@ static void test_omega(void **state)
 
 static void test_omega_scales_with_v(void **state)
 {
-    wheelset_geometry g = real_geometry();
+    wheelset_geometry g = standard_geometry();
     wheelset_model m;
     double w30, w60, wl30, wl60, wk30, wk60, wneg;
     (void)state;
@@ -348,7 +336,7 @@ static void test_lorant_klingel(void **state)
         wheelset_cubic c;
         double wl, wk, h, dhat, Rhat, lorant;
         if (i == 0)
-            g = real_geometry();
+            g = standard_geometry();
         assert_int_equal(wheelset_model_from_geometry(&g, &m), WHEELSET_OK);
         assert_int_equal(wheelset_cubic_coeffs(&m, &c), WHEELSET_OK);
         assert_int_equal(wheelset_omega_lorant(&g, &wl), WHEELSET_OK);
@@ -371,7 +359,7 @@ static void test_lorant_klingel(void **state)
     }
     /* the real wheelset against the 25-digit omega2 (V = 1 there) */
     {
-        wheelset_geometry g = real_geometry();
+        wheelset_geometry g = standard_geometry();
         double wl;
         assert_int_equal(wheelset_omega_lorant(&g, &wl), WHEELSET_OK);
         /* 1e-13: tan(atan(1/40)) and the geometry->model conversion differ
@@ -381,7 +369,7 @@ static void test_lorant_klingel(void **state)
     }
     /* r = 0: d-hat = d, Klingel == Lorant */
     {
-        wheelset_geometry g = real_geometry();
+        wheelset_geometry g = standard_geometry();
         double wl, wk;
         g.r = 0.0;
         assert_int_equal(wheelset_omega_lorant(&g, &wl), WHEELSET_OK);
@@ -508,7 +496,7 @@ static void test_model_check(void **state)
 
 static void test_model_from_geometry_bad(void **state)
 {
-    wheelset_geometry g0 = real_geometry();
+    wheelset_geometry g0 = standard_geometry();
     wheelset_geometry bad[16];
     wheelset_model m;
     const double half_pi = 1.57079632679489661923;

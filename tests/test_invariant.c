@@ -16,20 +16,12 @@
 
 #include "assert_close.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define PI 3.14159265358979323846
 
 static const wheelset_model thesis1 = { 0.5, 1.36, 0.1, 1.0 };
 static const wheelset_model thesis2 = { 0.5, 1.36, 0.2, 1.0 };
-
-static wheelset_model real_model(void)
-{
-    wheelset_geometry g = { 0.46, 0.0, 0.3, 0.75, 30.0 };
-    wheelset_model m;
-    g.alpha = atan(1.0 / 40.0);
-    assert_int_equal(wheelset_model_from_geometry(&g, &m), WHEELSET_OK);
-    return m;
-}
 
 static double inv(const wheelset_model *m, double psi, double theta)
 {
@@ -56,7 +48,7 @@ static double d_theta(const wheelset_model *m, double psi, double theta, double 
 static void test_normalisation_and_symmetry(void **state)
 {
     const wheelset_model *ms[2] = { &thesis1, &thesis2 };
-    wheelset_model rm = real_model();
+    wheelset_model rm = standard_model();
     int i;
     (void)state;
     assert_true(inv(&thesis1, 0.0, 0.0) == 1.0);
@@ -74,7 +66,7 @@ static void test_normalisation_and_symmetry(void **state)
 static void test_quadratic_part(void **state)
 {
     const wheelset_model *ms[2] = { &thesis1, &thesis2 };
-    wheelset_model rm = real_model();
+    wheelset_model rm = standard_model();
     const wheelset_model *all[3] = { ms[0], ms[1], &rm };
     int i;
     (void)state;
@@ -98,7 +90,7 @@ static void test_quadratic_part(void **state)
  * real wheelset) the floor, not the invariant, limits the relative figure. */
 static void test_gradient_orthogonal_to_field(void **state)
 {
-    wheelset_model rm = real_model();
+    wheelset_model rm = standard_model();
     const wheelset_model *all[3] = { &thesis1, &thesis2, &rm };
     double worst = 0.0, worst_floor = 0.0, wpsi = 0.0, wth = 0.0;
     int i, a, b, count = 0, wset = -1;
@@ -169,7 +161,7 @@ static void rk4_step(const wheelset_model *m, double dt, double y[2])
  * change by O(A). */
 static void test_constant_along_trajectories(void **state)
 {
-    wheelset_model rm = real_model();
+    wheelset_model rm = standard_model();
     const wheelset_model *all[3] = { &thesis1, &thesis2, &rm };
     const double amps[3][3] = { { 0.05, 0.4, 0.7 }, { 0.05, 0.4, 0.72 }, { 0.01, 0.1, 0.2 } };
     double worst = 0.0;

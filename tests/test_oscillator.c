@@ -22,6 +22,7 @@
 
 #include "assert_close.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define SENTINEL 0xA5
 #define TWO_PI 6.28318530717958647692
@@ -40,15 +41,8 @@ static wheelset_cubic osc(double omega2, double mu, double nu)
  * d = 0.75 m, v = 30 m/s) from wheelset_cubic_coeffs. */
 static wheelset_cubic real_set(void)
 {
-    wheelset_geometry g;
-    wheelset_model m;
+    wheelset_model m = standard_model();
     wheelset_cubic c;
-    g.R = 0.46;
-    g.alpha = atan(1.0 / 40.0);
-    g.r = 0.3;
-    g.d = 0.75;
-    g.v = 30.0;
-    assert_int_equal(wheelset_model_from_geometry(&g, &m), WHEELSET_OK);
     assert_int_equal(wheelset_cubic_coeffs(&m, &c), WHEELSET_OK);
     return c;
 }

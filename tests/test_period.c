@@ -20,26 +20,12 @@
 
 #include "assert_close.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define PI 3.14159265358979323846
 
 static const wheelset_model thesis1 = { 0.5, 1.36, 0.1, 1.0 };
 static const wheelset_model thesis2 = { 0.5, 1.36, 0.2, 1.0 };
-
-static wheelset_geometry real_geometry(void)
-{
-    wheelset_geometry g = { 0.46, 0.0, 0.3, 0.75, 30.0 };
-    g.alpha = atan(1.0 / 40.0);
-    return g;
-}
-
-static wheelset_model real_model(void)
-{
-    wheelset_geometry g = real_geometry();
-    wheelset_model m;
-    assert_int_equal(wheelset_model_from_geometry(&g, &m), WHEELSET_OK);
-    return m;
-}
 
 /* A geometry whose model has the given h, k, l (d = 1 m, v = 1 m/s). */
 static wheelset_geometry geometry_of(double h, double k, double l)
@@ -59,7 +45,7 @@ static const wheelset_model *model_of(int set, wheelset_model *buf)
         return &thesis1;
     if (set == 1)
         return &thesis2;
-    *buf = real_model();
+    *buf = standard_model();
     return buf;
 }
 
@@ -383,8 +369,8 @@ static void test_max_amplitude(void **state)
 
 static void test_wavelength(void **state)
 {
-    wheelset_geometry g = real_geometry();
-    wheelset_model m = real_model();
+    wheelset_geometry g = standard_geometry();
+    wheelset_model m = standard_model();
     double lam0, lam, omegaL, Am, T, l2;
     double A[4] = { 0.0, 1e-6, 0.1, 0.2 };
     int i;
@@ -422,7 +408,7 @@ static void test_equivalent_conicity(void **state)
     (void)state;
     gs[0] = geometry_of(0.5, 1.36, 0.1);
     gs[1] = geometry_of(0.5, 1.36, 0.2);
-    gs[2] = real_geometry();
+    gs[2] = standard_geometry();
     for (s = 0; s < 3; s++) {
         wheelset_model m;
         wheelset_contact cp, cm;
@@ -448,8 +434,8 @@ static void test_equivalent_conicity(void **state)
 
 static void test_kinematic_conicity(void **state)
 {
-    wheelset_geometry g = real_geometry();
-    wheelset_model m = real_model();
+    wheelset_geometry g = standard_geometry();
+    wheelset_model m = standard_model();
     double gk0, gk, lam, dhat, Rhat, Am;
     double A[3] = { 1e-3, 0.1, 0.2 };
     int i;
@@ -472,7 +458,7 @@ static void test_kinematic_conicity(void **state)
 static void test_bad_input(void **state)
 {
     wheelset_model bad = thesis1;
-    wheelset_geometry g = real_geometry(), gb;
+    wheelset_geometry g = standard_geometry(), gb;
     double x = 42.0;
     (void)state;
     assert_int_equal(wheelset_period(NULL, 0.1, &x), WHEELSET_EINVAL);
@@ -550,7 +536,7 @@ static void test_hostile_and_fp_flags(void **state)
     }
     /* ordinary input: no FP exception but inexact (and underflow) */
     {
-        wheelset_geometry g = real_geometry();
+        wheelset_geometry g = standard_geometry();
         double x, Am;
         feclearexcept(FE_ALL_EXCEPT);
         assert_int_equal(wheelset_max_amplitude(&thesis1, &Am), WHEELSET_OK);

@@ -19,6 +19,7 @@
 
 #include "assert_close.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define SENTINEL 0xA5
 #define HALF_PI 1.57079632679489661923
@@ -30,21 +31,6 @@ static wheelset_model mk(double h, double k, double l, double V)
     m.k = k;
     m.l = l;
     m.V = V;
-    return m;
-}
-
-/* The real wheelset: R = 0.46 m, alpha = atan(1/40), r = 0.3 m, d = 0.75 m,
- * v = 30 m/s. */
-static wheelset_model real_model(void)
-{
-    wheelset_geometry g;
-    wheelset_model m;
-    g.R = 0.46;
-    g.alpha = atan(1.0 / 40.0);
-    g.r = 0.3;
-    g.d = 0.75;
-    g.v = 30.0;
-    assert_int_equal(wheelset_model_from_geometry(&g, &m), WHEELSET_OK);
     return m;
 }
 
@@ -312,7 +298,7 @@ static void test_restriction_curves(void **state)
     int i, n_ok = 0, n_band = 0;
     (void)state;
     ms[0] = mk(0.5, 1.36, 0.1, 1.0);
-    ms[1] = real_model();
+    ms[1] = standard_model();
     ms[2] = mk(0.2, 3.0, 0.3, 2.5);
     ms[3] = mk(0.5, 1.36, 0.2, -1.0);
     for (i = 0; i < 4; i++) {
@@ -382,7 +368,7 @@ static void test_domain_grid(void **state)
     int i, a, b, n = 0, n_phys = 0, n_tan0 = 0;
     (void)state;
     ms[0] = mk(0.5, 1.36, 0.1, 1.0);
-    ms[1] = real_model();
+    ms[1] = standard_model();
     ms[2] = mk(0.2, 3.0, 0.3, 2.5);
     ms[3] = mk(0.2, 0.8, 0.3, 1.0);
     ms[4] = mk(1.5, 0.9, 0.4, 1.0);
@@ -473,7 +459,7 @@ static void test_domain_tangent_and_edomain(void **state)
 
 static void test_real_wheelset_band(void **state)
 {
-    const wheelset_model m = real_model();
+    const wheelset_model m = standard_model();
     const double band = m.h * (1.0 - m.l);
     double tb, ta;
     unsigned f;
