@@ -10,6 +10,9 @@
 #                             fails when docs/figures is out of date (part of
 #                             `make check`; WHEELSET_FIGURES_STRICT=0: a warning)
 #   make check-figures-current   fail unless docs/figures is what make figures writes
+#   make check-figure-text    every text of docs/figures/*.svg inside its figure
+#                             as headless Chromium renders it
+#                             (scripts/check-figure-text.py; in .ci/web.sh)
 #
 # Plain `make` builds the tool $(BUILD)/wheelset (added to `all` below).
 
@@ -31,7 +34,7 @@ $(FIGURES_BIN): examples/figures.c examples/svg.c examples/svg.h $(STATIC) inclu
 	$(CC) $(CPPFLAGS) -Iexamples $(TEST_CFLAGS) examples/figures.c examples/svg.c $(STATIC) -lm \
 	    $(LDFLAGS_EXTRA) -o $@
 
-.PHONY: figures check-cli check-figures-current
+.PHONY: figures check-cli check-figures-current check-figure-text
 figures: $(FIGURES_BIN)
 	@mkdir -p $(FIGURES_DIR)
 	$(FIGURES_BIN) $(FIGURES_DIR)
@@ -42,5 +45,10 @@ check-cli: $(WHEELSET_TOOL) $(FIGURES_BIN)
 check-figures-current: $(WHEELSET_TOOL) $(FIGURES_BIN)
 	@WHEELSET_FIGURES_STRICT=1 MANDOC="$(MANDOC)" XMLLINT="$(XMLLINT)" \
 	    sh tests/test_cli.sh $(WHEELSET_TOOL) $(FIGURES_BIN) $(FIGURES_DIR)
+
+CHROMIUM ?= chromium
+check-figure-text:
+	@$(call ws_need,$(CHROMIUM),chromium,check-figure-text); \
+	    $(or $(PYTHON),python3) scripts/check-figure-text.py --chromium $(CHROMIUM) $(FIGURES_DIR)/*.svg
 
 CHECK_EXTRA += check-cli
