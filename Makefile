@@ -3,13 +3,15 @@
 #                   (+ build/pkgconfig/wheelset.pc); fails when the header,
 #                   src/wheelset.map and the exported symbols disagree
 #   make demo       build and run the hunting analysis of a standard wheelset
-#   make check      build and run the whole test suite (installs cmocka if needed)
+#   make check      build, run the unit tests and the quick gates (installs cmocka if needed)
+#   make check-all  the whole test suite: make check and the slow gates
 #   make install / make uninstall   (PREFIX, DESTDIR, LIBDIR, INCLUDEDIR, MANDIR, PKGCONFIGDIR;
 #                   CMAKEDIR, PYTHONDIR in mk/install.mk)
 #   make dist / make distcheck      release tarball (mk/dist.mk)
 #   make clean
 #   packaging targets (mk/packaging.mk): check-symbols, map, check-man,
 #   check-abi, abi-baseline, amalgamation, check-python, cross, armhf
+#   make web / make check-web   WebAssembly build, docs/explorer/, JS binding (mk/web.mk)
 # Knobs: CC (e.g. CC=clang), BUILD (output directory, default build),
 # CFLAGS_EXTRA (added to every compile), LDFLAGS_EXTRA (added to every link),
 # TEST_LDLIBS (extra libraries for the test programs; target-specific
@@ -169,17 +171,32 @@ uninstall:
 	@sh scripts/man-links.sh $(MAN_PAGES) | while read name page; do \
 	    rm -f "$(DESTDIR)$(MANDIR)/man3/$$name"; done
 
+# Two tiers.  `make check`: the library, the header, the unit tests and the
+# quick gates (symbols, examples, single header and figures current, ABI,
+# Python binding), well under a minute.  `make check-all`: the whole suite,
+# that and the slow gates (man pages, install, amalgamation, CLI, the broken
+# input gates, ASan replay, fuzz replay, hidden state, OpenMP sweep).
 # Fragments in mk/*.mk add targets (packaging, reliability, ...); a fragment
-# that wants a step in `make check` appends its target to CHECK_EXTRA, which
-# runs before the test programs so that the suite's summary stays last.
+# appends a quick step to CHECK_EXTRA and a slow one to CHECK_ALL_EXTRA; both
+# run before the test programs so that the suite's summary stays last.
 CHECK_EXTRA :=
+CHECK_ALL_EXTRA :=
 -include $(sort $(wildcard mk/*.mk))
 
-check:
+# $(call ws_check,GATES): the recipe of both tiers.
+define ws_check
 	@sh tests/ensure-cmocka.sh "$(CC)"
 	@$(MAKE) --no-print-directory all check-header $(TEST_BIN)
-	@$(if $(strip $(CHECK_EXTRA)),$(MAKE) --no-print-directory $(CHECK_EXTRA))
+	@$(if $(strip $(1)),$(MAKE) --no-print-directory $(1))
 	@sh tests/run.sh $(TEST_BIN)
+endef
+
+.PHONY: check-all
+check:
+	$(call ws_check,$(CHECK_EXTRA))
+
+check-all:
+	$(call ws_check,$(CHECK_EXTRA) $(CHECK_ALL_EXTRA))
 
 clean:
 	rm -rf $(BUILD)

@@ -10,6 +10,9 @@
 #                             fails when docs/figures is out of date (part of
 #                             `make check`; WHEELSET_FIGURES_STRICT=0: a warning)
 #   make check-figures-current   fail unless docs/figures is what make figures writes
+#   make check-figures-fresh  make figures into $(BUILD) once and compare with
+#                             docs/figures (make check; check-cli, in make
+#                             check-all, also runs it twice and lints)
 #   make check-figure-text    every text of docs/figures/*.svg inside its figure
 #                             as headless Chromium renders it
 #                             (scripts/check-figure-text.py; in .ci/web.sh)
@@ -34,7 +37,7 @@ $(FIGURES_BIN): examples/figures.c examples/svg.c examples/svg.h $(STATIC) inclu
 	$(CC) $(CPPFLAGS) -Iexamples $(TEST_CFLAGS) examples/figures.c examples/svg.c $(STATIC) -lm \
 	    $(LDFLAGS_EXTRA) -o $@
 
-.PHONY: figures check-cli check-figures-current check-figure-text
+.PHONY: figures check-cli check-figures-current check-figure-text check-figures-fresh
 figures: $(FIGURES_BIN)
 	@mkdir -p $(FIGURES_DIR)
 	$(FIGURES_BIN) $(FIGURES_DIR)
@@ -46,9 +49,19 @@ check-figures-current: $(WHEELSET_TOOL) $(FIGURES_BIN)
 	@WHEELSET_FIGURES_STRICT=1 MANDOC="$(MANDOC)" XMLLINT="$(XMLLINT)" \
 	    sh tests/test_cli.sh $(WHEELSET_TOOL) $(FIGURES_BIN) $(FIGURES_DIR)
 
+check-figures-fresh: $(FIGURES_BIN)
+	@rm -rf $(BUILD)/figures-fresh && mkdir -p $(BUILD)/figures-fresh && \
+	    $(FIGURES_BIN) $(BUILD)/figures-fresh > /dev/null && \
+	    new=$$(cd $(BUILD)/figures-fresh && pwd) && old=$$(cd $(FIGURES_DIR) && pwd) && \
+	    stale=$$(for f in "$$new"/*.svg; do b=$${f##*/}; cmp -s "$$f" "$$old/$$b" || printf ' %s' "$$b"; done; \
+	        for f in "$$old"/*.svg; do b=$${f##*/}; [ -f "$$new/$$b" ] || printf ' %s(not written)' "$$b"; done); \
+	    if [ -n "$$stale" ]; then echo "check-figures-fresh: FAILED: $(FIGURES_DIR) is out of date (run make figures):$$stale" >&2; exit 1; fi; \
+	    echo "check-figures-fresh: $(FIGURES_DIR): $$(ls "$$new" | wc -l | tr -d ' ') figures, as make figures writes them"
+
 CHROMIUM ?= chromium
 check-figure-text:
 	@$(call ws_need,$(CHROMIUM),chromium,check-figure-text); \
 	    $(or $(PYTHON),python3) scripts/check-figure-text.py --chromium $(CHROMIUM) $(FIGURES_DIR)/*.svg
 
-CHECK_EXTRA += check-cli
+CHECK_EXTRA += check-figures-fresh
+CHECK_ALL_EXTRA += check-cli

@@ -41,7 +41,7 @@ check-rhs-linkage: $(RHS_LINK_BIN)
 # SKIPPED when $(CC) cannot link an ASan program.
 ASAN_REGRESS := $(BUILD)/tests/asan/test_regress_integrators
 .PHONY: check-asan-regress
-CHECK_EXTRA += check-asan-regress
+CHECK_ALL_EXTRA += check-asan-regress
 
 $(ASAN_REGRESS): tests/test_regress_integrators.c $(LIB_SRC) $(LIB_HDR) include/wheelset.h \
                  $(BUILD)/tests/documented_codes.h

@@ -46,7 +46,7 @@ $(BUILD)/tests/test_threads: TEST_LDLIBS = -pthread
 
 .PHONY: check-hidden-state fuzz-replay fuzz-replay-bins sanitize valgrind tsan fuzz fuzz-bins \
         fuzz-merge findings lint reliability
-CHECK_EXTRA += check-hidden-state fuzz-replay
+CHECK_ALL_EXTRA += check-hidden-state fuzz-replay
 
 check-hidden-state: $(LIB_OBJ)
 	@CC="$(CC)" sh tests/reliability/hidden-state.sh "$(CFLAGS_EXTRA)" $(LIB_OBJ)

@@ -5,7 +5,9 @@
 #   make check-single-header  regenerate it into $(BUILD)/single, compare with
 #                             the committed one, and build/run tests/single/probe.c
 #                             on it (tests/single/check.sh; part of `make check`)
-.PHONY: single-header check-single-header
+#   make check-single-header-current  only the comparison (make check; the
+#                             builds are in make check-all)
+.PHONY: single-header check-single-header check-single-header-current
 SINGLE_DEPS := scripts/single-header.sh scripts/amalgamate.sh $(LIB_SRC) $(LIB_HDR) include/wheelset.h
 
 $(BUILD)/single/wheelset.h: $(SINGLE_DEPS)
@@ -21,4 +23,11 @@ single-header: $(BUILD)/single/wheelset.h
 check-single-header: $(BUILD)/single/wheelset.h $(STATIC)
 	@CC="$(CC)" CXX="$(CXX)" BUILD="$(BUILD)" sh tests/single/check.sh
 
-CHECK_EXTRA += check-single-header
+check-single-header-current: $(BUILD)/single/wheelset.h
+	@if cmp -s $(BUILD)/single/wheelset.h single/wheelset.h; then \
+	    echo "check-single-header-current: single/wheelset.h is what make single-header writes"; \
+	else echo "check-single-header-current: FAILED: single/wheelset.h is stale (run make single-header and commit it)" >&2; \
+	    diff -u single/wheelset.h $(BUILD)/single/wheelset.h | head -20 >&2; exit 1; fi
+
+CHECK_EXTRA += check-single-header-current
+CHECK_ALL_EXTRA += check-single-header

@@ -28,7 +28,7 @@ SWEEP_BIN      := $(BUILD)/examples/sweep
 SWEEP_MPI_BIN  := $(BUILD)/examples/sweep_mpi
 
 .PHONY: sweep sweep-mpi check-sweep check-sweep-omp sweep-scaling
-CHECK_EXTRA += check-sweep-omp
+CHECK_ALL_EXTRA += check-sweep-omp
 
 # $(call sweep_omp,COMPILER,TARGET): in a recipe, sets the shell variable omp
 # to $(SWEEP_OMPFLAGS) when COMPILER builds and links an OpenMP program, else
