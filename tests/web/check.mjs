@@ -1,0 +1,263 @@
+// check.mjs - the explorer page in a real browser (make check-web).
+//
+//   node tests/web/check.mjs --chromium PATH --dir docs/explorer --values BUILD/web/values
+//                            [--shots docs/explorer/screenshots]
+//
+// Serves --dir on 127.0.0.1 (an ephemeral port; nothing else is reachable),
+// starts headless Chromium with the DevTools protocol over a pipe
+// (--remote-debugging-pipe: no extra npm package, no network) and checks:
+//   - for three geometries given by the URL, every output id's data-value
+//     against the native library (tests/web/values.c "page"), 1e-12 relative;
+//     the visible text has no NaN;
+//   - bad input typed into a field (negative radius, taper 0, text, A > A_max)
+//     shows a message in the field's role="alert" element and keeps the last
+//     good results; a URL with bad values shows the message on load;
+//   - the keyboard: Tab moves between the fields, ArrowUp steps a value;
+//   - no horizontal scrolling at 400 px; screenshots at 1280x800 and 400x800
+//     that contain the plots' colours (written to --shots);
+//   - the page's own update time (performance.now around an update) for
+//     amplitude changes and geometry changes, reported.
+import { spawn, execFileSync } from 'node:child_process';
+import { createServer } from 'node:http';
+import { readFile, writeFile, mkdir, mkdtemp, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import zlib from 'node:zlib';
+
+const argv = process.argv.slice(2);
+const opt = (name, def) => { const i = argv.indexOf('--' + name); return i >= 0 ? argv[i + 1] : def; };
+const CHROMIUM = opt('chromium', 'chromium'), DIR = opt('dir', 'docs/explorer');
+const VALUES = opt('values'), SHOTS = opt('shots', path.join(DIR, 'screenshots'));
+const TOL = 1e-12;
+const IDS = ['omega', 'frequency', 'wavelength', 'wavelength-linear', 'klingel', 'amax',
+             'conicity-eq', 'conicity-kin', 'mu', 'nu'];
+const GEOMETRIES = [
+    { R: '0.46', taper: '40', r: '0.3', d: '0.75', v: '30', A: '10' },
+    { R: '0.5', taper: '20', r: '0.6', d: '0.7175', v: '50', A: '40' },
+    { R: '0.9', taper: '10', r: '0', d: '0.75', v: '-12.5', A: '25' },
+];
+let failures = 0;
+const fail = (msg) => { failures++; console.error('check-web: FAILED: ' + msg); };
+const query = (g) => '?' + new URLSearchParams(g).toString();
+
+// ------------------------------------------------------------ the server
+const TYPES = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8',
+                '.mjs': 'text/javascript; charset=utf-8', '.wasm': 'application/wasm', '.png': 'image/png' };
+const root = path.resolve(DIR);
+const server = createServer(async (req, res) => {
+    const url = new URL(req.url, 'http://127.0.0.1');
+    const file = path.resolve(root, '.' + decodeURIComponent(url.pathname === '/' ? '/index.html' : url.pathname));
+    if (!file.startsWith(root + path.sep) || req.method !== 'GET') { res.writeHead(404); res.end(); return; }
+    try {
+        const body = await readFile(file);
+        res.writeHead(200, { 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
+        res.end(body);
+    } catch (e) { res.writeHead(404); res.end(); }
+});
+await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+const BASE = `http://127.0.0.1:${server.address().port}/`;
+
+// ------------------------------------------------- Chromium over a pipe
+const profile = await mkdtemp(path.join(tmpdir(), 'wheelset-web-'));
+const chrome = spawn(CHROMIUM, ['--headless', '--no-sandbox', '--disable-gpu', '--no-first-run',
+    '--no-default-browser-check', '--disable-extensions', '--disable-background-networking',
+    '--disable-sync', '--disable-component-update', '--hide-scrollbars', '--mute-audio',
+    '--remote-debugging-pipe', `--user-data-dir=${profile}`, 'about:blank'],
+    { stdio: ['ignore', 'ignore', 'pipe', 'pipe', 'pipe'] });
+let stderr = '';
+chrome.stderr.on('data', (d) => { stderr += d; });
+const toChrome = chrome.stdio[3], fromChrome = chrome.stdio[4];
+let nextId = 1, buffer = '';
+const pending = new Map();
+fromChrome.on('data', (d) => {
+    buffer += d.toString('utf8');
+    let i;
+    while ((i = buffer.indexOf('\0')) >= 0) {
+        const msg = JSON.parse(buffer.slice(0, i));
+        buffer = buffer.slice(i + 1);
+        if (msg.id && pending.has(msg.id)) {
+            const { ok, err, method } = pending.get(msg.id);
+            pending.delete(msg.id);
+            if (msg.error) err(new Error(`${method}: ${msg.error.message}`)); else ok(msg.result);
+        }
+    }
+});
+const send = (method, params = {}, sessionId) => new Promise((ok, err) => {
+    const id = nextId++;
+    pending.set(id, { ok, err, method });
+    toChrome.write(JSON.stringify({ id, method, params, ...(sessionId ? { sessionId } : {}) }) + '\0');
+});
+const guard = setTimeout(() => { fail('timeout (180 s)'); finish(); }, 180000);
+
+const { targetId } = await send('Target.createTarget', { url: 'about:blank' });
+const { sessionId } = await send('Target.attachToTarget', { targetId, flatten: true });
+const S = (method, params) => send(method, params, sessionId);
+await S('Page.enable');
+await S('Runtime.enable');
+
+const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
+async function evaluate(expr) {
+    const r = await S('Runtime.evaluate', { expression: expr, returnByValue: true, awaitPromise: true });
+    if (r.exceptionDetails) throw new Error(`in the page: ${r.exceptionDetails.exception?.description || r.exceptionDetails.text}`);
+    return r.result.value;
+}
+async function viewport(width, height) {
+    await S('Emulation.setDeviceMetricsOverride', { width, height, deviceScaleFactor: 1, mobile: false });
+}
+async function open(q) {
+    await evaluate(`if (document.body) document.body.dataset.ready = 'old'`);
+    await S('Page.navigate', { url: BASE + 'index.html' + q });
+    for (let t = 0; t < 300; t++) {
+        await sleep(50);
+        try { if (await evaluate('document.body?.dataset.ready === "1"')) return; } catch (e) { /* navigating */ }
+    }
+    throw new Error(`the page did not get ready for ${q}: ${await evaluate('document.getElementById("status")?.textContent')}`);
+}
+const outputs = () => evaluate(`JSON.stringify(Object.fromEntries(${JSON.stringify(IDS)}.map((id) => {
+    const e = document.getElementById(id); return [id, { value: e.dataset.value ?? null, text: e.textContent }]; })))`).then(JSON.parse);
+const alerts = () => evaluate(`JSON.stringify(Object.fromEntries([...document.querySelectorAll('[role=alert]')]
+    .map((e) => [e.id, e.textContent])))`).then(JSON.parse);
+const bodyText = () => evaluate('document.body.innerText');
+async function type(field, text) {
+    await evaluate(`(() => { const e = document.getElementById('in-${field}'); e.focus(); e.select(); })()`);
+    await S('Input.insertText', { text });
+}
+const native = (g) => JSON.parse(execFileSync(VALUES, ['page', g.R, g.taper, g.r, g.d, g.v, g.A], { encoding: 'utf8' }));
+
+// ----------------------------------------------------------- the checks
+let compared = 0, maxRel = 0, maxWhere = '';
+await viewport(1280, 800);
+for (const g of GEOMETRIES) {
+    await open(query(g));
+    const got = await outputs(), want = native(g), where = query(g);
+    for (const id of IDS) {
+        if (want[id] === null || want[id] === undefined) { fail(`${where}: the native library gives no ${id}`); continue; }
+        const x = Number(got[id].value);
+        if (got[id].value === null || !Number.isFinite(x)) { fail(`${where}: #${id} data-value = ${got[id].value}`); continue; }
+        const rel = Math.abs(x - want[id]) / Math.abs(want[id]);
+        compared++;
+        if (rel > maxRel) { maxRel = rel; maxWhere = `${where} #${id}`; }
+        if (!(rel <= TOL)) fail(`${where}: #${id} = ${x}, the C library ${want[id]} (relative ${rel})`);
+        if (/NaN|undefined|Infinity/.test(got[id].text)) fail(`${where}: #${id} shows "${got[id].text}"`);
+    }
+    const a = await alerts();
+    for (const [id, t] of Object.entries(a)) if (t) fail(`${where}: unexpected message in #${id}: ${t}`);
+}
+console.log(`check-web: ${compared} values of ${GEOMETRIES.length} geometries equal the C library's ` +
+            `(largest relative difference ${maxRel.toExponential(2)}${maxWhere ? ', ' + maxWhere : ''}; tolerance ${TOL})`);
+
+// bad input typed into a field: a message next to it, the last good results kept
+await open(query(GEOMETRIES[0]));
+const good = await outputs();
+const BAD = [['R', '-0.46'], ['taper', '0'], ['R', 'abc'], ['A', '900'], ['d', '']];
+for (const [field, text] of BAD) {
+    await type(field, text);
+    const a = await alerts(), now = await outputs(), body = await bodyText();
+    if (!a['err-' + field]) fail(`${field} = "${text}": no message in #err-${field}`);
+    else console.log(`check-web: ${field} = "${text}": "${a['err-' + field]}"`);
+    for (const id of IDS) if (now[id].value !== good[id].value) fail(`${field} = "${text}": #${id} changed`);
+    if (/\bNaN\b/.test(body)) fail(`${field} = "${text}": NaN on screen`);
+    await type(field, GEOMETRIES[0][field]);
+    const back = await alerts();
+    if (back['err-' + field]) fail(`${field} restored: the message stays: ${back['err-' + field]}`);
+}
+// a URL with bad values shows the message on load
+for (const [field, text] of BAD.slice(0, 4)) {
+    const g = { ...GEOMETRIES[0], [field]: text };
+    await open(query(g));
+    const a = await alerts(), body = await bodyText();
+    if (!a['err-' + field]) fail(`URL ${query(g)}: no message in #err-${field} on load`);
+    if (/\bNaN\b/.test(body)) fail(`URL ${query(g)}: NaN on screen`);
+}
+// a geometry that is not a wheelset (r too large: l >= 1): the library's refusal
+await open(query({ ...GEOMETRIES[0], r: '40' }));
+if (!(await alerts())['err-model']) fail('r = 40: no message in #err-model');
+
+// keyboard: Tab order and ArrowUp
+await open(query(GEOMETRIES[0]));
+await evaluate(`document.getElementById('in-R').focus()`);
+await S('Input.dispatchKeyEvent', { type: 'keyDown', key: 'Tab', code: 'Tab', windowsVirtualKeyCode: 9 });
+await S('Input.dispatchKeyEvent', { type: 'keyUp', key: 'Tab', code: 'Tab', windowsVirtualKeyCode: 9 });
+const focused = await evaluate('document.activeElement.id');
+if (focused !== 'in-taper') fail(`Tab from R focuses #${focused}, not #in-taper`);
+await evaluate(`document.getElementById('in-A').focus()`);
+await S('Input.dispatchKeyEvent', { type: 'rawKeyDown', key: 'ArrowUp', code: 'ArrowUp', windowsVirtualKeyCode: 38 });
+await S('Input.dispatchKeyEvent', { type: 'keyUp', key: 'ArrowUp', code: 'ArrowUp', windowsVirtualKeyCode: 38 });
+const stepped = await evaluate(`document.getElementById('in-A').value`);
+if (stepped !== '11') fail(`ArrowUp on A = 10 gives "${stepped}", not "11"`);
+
+// update time, measured in the page (performance.now around update())
+await open(query(GEOMETRIES[0]));
+const t0 = (await evaluate('window.wheelsetExplorer.timings.length'));
+for (const A of ['5', '12', '20', '35', '50', '80', '120', '150']) await type('A', A);
+const t1 = await evaluate('window.wheelsetExplorer.timings.length');
+for (const N of ['30', '25', '20', '15', '10', '8']) await type('taper', N);
+const tim = await evaluate('window.wheelsetExplorer.timings');
+const stat = (a) => { const s = [...a].sort((x, y) => x - y); return `median ${s[Math.floor(s.length / 2)].toFixed(1)} ms, max ${s[s.length - 1].toFixed(1)} ms`; };
+console.log(`check-web: update time after an input change (in the page): amplitude ${stat(tim.slice(t0, t1))} ` +
+            `(${t1 - t0} changes), geometry ${stat(tim.slice(t1))} (${tim.length - t1} changes); first load ${tim[0].toFixed(1)} ms`);
+
+// screenshots, not blank: the plots' colours are in them
+function decodePng(buf) {
+    let p = 8, w = 0, h = 0, type = 0;
+    const idat = [];
+    while (p < buf.length) {
+        const len = buf.readUInt32BE(p), name = buf.toString('latin1', p + 4, p + 8);
+        const data = buf.subarray(p + 8, p + 8 + len);
+        if (name === 'IHDR') { w = data.readUInt32BE(0); h = data.readUInt32BE(4); type = data[9]; }
+        if (name === 'IDAT') idat.push(data);
+        p += 12 + len;
+    }
+    const bpp = type === 6 ? 4 : 3, stride = w * bpp, raw = zlib.inflateSync(Buffer.concat(idat));
+    const px = Buffer.alloc(h * stride);
+    for (let y = 0; y < h; y++) {
+        const f = raw[y * (stride + 1)], src = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+        for (let x = 0; x < stride; x++) {
+            const a = x >= bpp ? px[y * stride + x - bpp] : 0, b = y ? px[(y - 1) * stride + x] : 0;
+            const c = x >= bpp && y ? px[(y - 1) * stride + x - bpp] : 0;
+            let v = src[x];
+            if (f === 1) v += a; else if (f === 2) v += b; else if (f === 3) v += (a + b) >> 1;
+            else if (f === 4) { const q = a + b - c, pa = Math.abs(q - a), pb = Math.abs(q - b), pc = Math.abs(q - c);
+                v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
+            px[y * stride + x] = v & 255;
+        }
+    }
+    return { w, h, bpp, px };
+}
+const PLOT_COLOURS = { region: [0xd5, 0xea, 0xd5], levels: [0x4c, 0x78, 0xa8], orbit: [0xe4, 0x57, 0x2e],
+                       curve: [0x7b, 0x3f, 0xa0], linear: [0x2a, 0x9d, 0x8f], klingel: [0xc9, 0x9a, 0x00] };
+await mkdir(SHOTS, { recursive: true });
+for (const [w, h] of [[1280, 800], [400, 800]]) {
+    await viewport(w, h);
+    await open(query(GEOMETRIES[0]));
+    const sw = await evaluate('document.documentElement.scrollWidth'), iw = await evaluate('window.innerWidth');
+    if (sw > iw) fail(`${w}x${h}: horizontal scrolling (scrollWidth ${sw} > ${iw})`);
+    if (w < 800) await evaluate(`document.getElementById('phase').scrollIntoView({ block: 'start' })`);
+    await sleep(100);
+    const shot = Buffer.from((await S('Page.captureScreenshot', { format: 'png' })).data, 'base64');
+    const file = path.join(SHOTS, `explorer-${w}x${h}.png`);
+    await writeFile(file, shot);
+    const img = decodePng(shot), counts = {};
+    for (const k of Object.keys(PLOT_COLOURS)) counts[k] = 0;
+    for (let i = 0; i < img.w * img.h; i++) {
+        const r = img.px[i * img.bpp], g = img.px[i * img.bpp + 1], b = img.px[i * img.bpp + 2];
+        for (const [k, [cr, cg, cb]] of Object.entries(PLOT_COLOURS))
+            if (Math.abs(r - cr) + Math.abs(g - cg) + Math.abs(b - cb) <= 12) counts[k]++;
+    }
+    const missing = Object.entries(counts).filter(([, n]) => n < 20).map(([k]) => k);
+    if (missing.length) fail(`${file}: the plots' colours are missing: ${missing.join(', ')} (${JSON.stringify(counts)})`);
+    console.log(`check-web: ${file} (${img.w}x${img.h}, ${shot.length} bytes), pixels of the plot colours: ` +
+                Object.entries(counts).map(([k, n]) => `${k} ${n}`).join(', '));
+}
+
+function finish() {
+    clearTimeout(guard);
+    try { chrome.kill(); } catch (e) { /* gone */ }
+    server.close();
+    rm(profile, { recursive: true, force: true }).finally(() => {
+        if (failures) { console.error(`check-web: FAILED (${failures} problems)`); if (stderr && failures) console.error(stderr.slice(-2000)); process.exit(1); }
+        console.log('check-web: OK');
+        process.exit(0);
+    });
+}
+finish();
