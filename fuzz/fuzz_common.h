@@ -271,10 +271,22 @@ static inline int fz_run(const char *fn, fz_fn f, const void *ctx, int ndoubles,
     return fz_run_out(fn, f, ctx, ndoubles, rhs, 1, NULL);
 }
 
+/* The sign of k - 1 + l of the doubles k, l, exactly (the library's model
+ * check decides it exactly too; the naive k - 1.0 + l rounds 0.1 - 1 + 0.9,
+ * whose exact value is 2.8e-17, to 0).  Knuth's two-sum: k + l = s + e
+ * exactly; t = s - 1 is exact for s in [0.5, 2] (Sterbenz), where t is a
+ * multiple of ulp(s) > 2|e|, so t != 0 decides, else e does; outside, |t| >=
+ * 0.5 dwarfs e. */
+static inline int fz_kl_positive(double k, double l)
+{
+    double s = k + l, bb = s - k, e = (k - (s - bb)) + (l - bb), t = s - 1.0;
+    return t > 0.0 || (t == 0.0 && e > 0.0);
+}
+
 static inline int fz_model_valid(const wheelset_model *m)
 {
     return isfinite(m->h) && isfinite(m->k) && isfinite(m->l) && isfinite(m->V) && m->h > 0.0
-           && 1.0 - m->l > 0.0 && m->k - 1.0 + m->l > 0.0;
+           && 1.0 - m->l > 0.0 && fz_kl_positive(m->k, m->l);
 }
 
 #define FZ_PI_2 1.5707963267948966

@@ -286,6 +286,31 @@ static void test_F9_null_output_before_domain(void **state)
     }
 }
 
+/* F10 (a harness bug, found by fuzz_state): k - 1 + l of the doubles 0.1 and
+ * 0.9 is 2.8e-17 exactly (0.1 = 0.1000000000000000055511..., 0.9 =
+ * 0.9000000000000000222044...), though k - 1.0 + l rounds to 0; the model is
+ * physical and the library says so.  With l one ulp below 0.9 the exact
+ * value is -8.3e-17: not physical. */
+static void test_F10_kl_sign_exact(void **state)
+{
+    wheelset_model m = { 0.5, 0.1, 0.9, 1.0 };
+    wheelset_contact c;
+    double omega = 0.0;
+    (void)state;
+    assert_true(m.k - 1.0 + m.l == 0.0); /* what the naive rule saw */
+    assert_int_equal(wheelset_model_check(&m), WHEELSET_OK);
+    assert_int_equal(wheelset_contact_solve(&m, 0.0, 0.0, &c), WHEELSET_OK);
+    assert_true(isfinite(c.y) && isfinite(c.z) && isfinite(c.chi_l) && isfinite(c.chi_r));
+    assert_int_equal(wheelset_omega(&m, &omega), WHEELSET_OK);
+    assert_true(isfinite(omega) && omega > 0.0);
+    m.h = 2.2250738585072014e-308; /* the fuzzer's input */
+    assert_int_equal(wheelset_model_check(&m), WHEELSET_OK);
+    m.h = 0.5;
+    m.l = nextafter(0.9, 0.0);
+    assert_int_equal(wheelset_model_check(&m), WHEELSET_EINVAL);
+    assert_int_equal(wheelset_contact_solve(&m, 0.0, 0.0, &c), WHEELSET_EINVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -296,6 +321,7 @@ int main(void)
         cmocka_unit_test(test_F5_damaged_state),
         cmocka_unit_test(test_F6_failed_init_invalidates),
         cmocka_unit_test(test_F9_null_output_before_domain),
+        cmocka_unit_test(test_F10_kl_sign_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
