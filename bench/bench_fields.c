@@ -1,4 +1,5 @@
-/* bench_fields.c - ns per evaluation of the vector fields X, Z, Y, the speed
+/* bench_fields.c - ns per evaluation of the vector fields X, Z, Y, their
+ * Jacobians (wheelset_jacobian_*, with their ratio to the field), the speed
  * factor S and the contact solver, on h = 0.5, k = 1.36, l = 0.1, V = 1.
  * Prints a markdown table: median over repetitions, and each figure as a
  * ratio to the cheapest baseline measured in the same run (two libm sin/cos
@@ -49,6 +50,25 @@ static double k_Y(int i)
     wheelset_field_Y(&model, q, o);
     return o[1] + o[2] + o[3];
 }
+static double k_JX(int i)
+{
+    double J[4] = { 0, 0, 0, 0 };
+    wheelset_jacobian_X(&model, states[i][0], states[i][1], J);
+    return J[0] + J[1] + J[2] + J[3];
+}
+static double k_JZ(int i)
+{
+    double J[4] = { 0, 0, 0, 0 };
+    wheelset_jacobian_Z(&model, states[i][0], states[i][1], J);
+    return J[1] + J[2] + J[3];
+}
+static double k_JY(int i)
+{
+    double q[4], J[16] = { 0 };
+    q[0] = 0.0; q[1] = 0.0; q[2] = states[i][0]; q[3] = states[i][1];
+    wheelset_jacobian_Y(&model, q, J);
+    return J[6] + J[7] + J[10] + J[11] + J[14] + J[15];
+}
 static double k_contact(int i)
 {
     wheelset_contact c;
@@ -80,7 +100,11 @@ int main(void)
         { "wheelset_field_Z", k_Z },
         { "wheelset_field_Y", k_Y },
         { "wheelset_contact_solve", k_contact },
+        { "wheelset_jacobian_X", k_JX },
+        { "wheelset_jacobian_Z", k_JZ },
+        { "wheelset_jacobian_Y", k_JY },
     };
+    double ns_row[sizeof rows / sizeof rows[0]];
     double base = 0.0;
     size_t i;
     for (i = 0; i < NSTATES; i++) {
@@ -90,9 +114,13 @@ int main(void)
     printf("| evaluation | ns (median of %d) | ratio to baseline |\n|---|---:|---:|\n", REPS);
     for (i = 0; i < sizeof rows / sizeof rows[0]; i++) {
         double ns = time_ns(rows[i].k);
+        ns_row[i] = ns;
         if (i == 0)
             base = ns;
         printf("| %s | %.1f | %.2f |\n", rows[i].name, ns, ns / base);
     }
+    /* issue 12: one Jacobian <= 2 evaluations of its field, same run */
+    printf("\njacobian/field (same run): X %.2f, Z %.2f, Y %.2f\n", ns_row[6] / ns_row[2],
+           ns_row[7] / ns_row[3], ns_row[8] / ns_row[4]);
     return 0;
 }

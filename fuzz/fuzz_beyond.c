@@ -1,7 +1,8 @@
 /* fuzz_beyond.c - libFuzzer harness: the functions beyond the thesis.  A
  * model, a geometry, a state and an amplitude A (arbitrary, or a fraction
  * 0 .. 1.05 of the model's A_max, or A_max itself) from the input; calls
- * wheelset_invariant, _period, _wavelength, _max_amplitude,
+ * wheelset_invariant, _period, _wavelength, _period_sens, _wavelength_sens,
+ * _max_amplitude,
  * _equivalent_conicity, _kinematic_conicity and checks the contract of
  * wheelset.h (fuzz_common.h) and the documented rules: EINVAL for NULL,
  * non-finite or non-physical input (the geometry functions exactly when
@@ -26,6 +27,8 @@ typedef struct ctx {
 static int f_invariant(const void *c, unsigned char *o) { return wheelset_invariant(CX(c)->mp, CX(c)->psi, CX(c)->theta, OD(o)); }
 static int f_period(const void *c, unsigned char *o) { return wheelset_period(CX(c)->mp, CX(c)->A, OD(o)); }
 static int f_wavelength(const void *c, unsigned char *o) { return wheelset_wavelength(CX(c)->gp, CX(c)->A, OD(o)); }
+static int f_period_sens(const void *c, unsigned char *o) { return wheelset_period_sens(CX(c)->mp, CX(c)->A, OD(o), OD(o) + 1); }
+static int f_wavelength_sens(const void *c, unsigned char *o) { return wheelset_wavelength_sens(CX(c)->gp, CX(c)->A, OD(o), OD(o) + 1); }
 static int f_max_amplitude(const void *c, unsigned char *o) { return wheelset_max_amplitude(CX(c)->mp, OD(o)); }
 static int f_eq(const void *c, unsigned char *o) { return wheelset_equivalent_conicity(CX(c)->gp, OD(o)); }
 static int f_kin(const void *c, unsigned char *o) { return wheelset_kinematic_conicity(CX(c)->gp, CX(c)->A, OD(o)); }
@@ -121,6 +124,30 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     c.m.l, c.m.V, amax);
             fz_fail("wheelset_period", "fails at A = A_max", rc);
         }
+    }
+
+    {
+        /* the sensitivities: the same code as the period (T bit-identical),
+         * as the wavelength for the geometry (lambda bit-identical) */
+        unsigned char a[FZ_OUT_MAX], b[FZ_OUT_MAX];
+        int rs = fz_run_out("wheelset_period_sens", f_period_sens, &c, 6, 0, 1, a);
+        int rp = f_period(&c, b);
+        /* documented differences: a partial overflows (EDOMAIN) or the
+         * partials' sums do not settle (ENOCONV) where T is fine */
+        int same = rs == rp || (rp == WHEELSET_OK && (rs == WHEELSET_EDOMAIN || rs == WHEELSET_ENOCONV));
+        if (!same)
+            fprintf(stderr, "model (%.17g, %.17g, %.17g, %.17g), A %.17g: period %d\n", c.m.h,
+                    c.m.k, c.m.l, c.m.V, c.A, rp); /* mp may be NULL */
+        need(same, "wheelset_period_sens", "code differs from wheelset_period", rs);
+        if (rs == WHEELSET_OK && rp == WHEELSET_OK && memcmp(a, b, sizeof(double)) != 0)
+            fz_fail("wheelset_period_sens", "T differs from wheelset_period", rs);
+        rs = fz_run_out("wheelset_wavelength_sens", f_wavelength_sens, &c, 7, 0, 1, a);
+        rp = f_wavelength(&c, b);
+        same = rs == rp || (rp == WHEELSET_OK && (rs == WHEELSET_EDOMAIN || rs == WHEELSET_ENOCONV));
+        need(same, "wheelset_wavelength_sens", "code differs from wheelset_wavelength", rs);
+        if (rs == WHEELSET_OK && rp == WHEELSET_OK
+            && (memcmp(a, b, sizeof(double)) != 0 || OD(a)[6] != 0.0))
+            fz_fail("wheelset_wavelength_sens", "lambda differs or dlambda/dv != 0", rs);
     }
 
     rc = fz_run("wheelset_wavelength", f_wavelength, &c, 1, 0);

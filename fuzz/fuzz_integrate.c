@@ -8,7 +8,9 @@
  *   wheelset_rk4_X / wheelset_rk4_Y (the same doubles and matching codes
  *   as wheelset_rk4 with wheelset_rhs_X / _Y), wheelset_rk45 or wheelset_dop853 (the
  *   input picks), its _init and a few rounds of _step, _dense (at fuzzed
- *   times), _event (fuzzed direction, start and event function) and _get,
+ *   times), _event (fuzzed direction, start and event function), _interval
+ *   and _get, and the _until driver with the same arguments and an event
+ *   function and direction derived from them (no input byte of its own),
  * optionally with one double of the stepping state's header clobbered (a
  * binding passing a damaged buffer).  Checks (fuzz_common.h): documented
  * codes; EINVAL for the documented invalid arguments; outputs untouched where
@@ -35,6 +37,10 @@ typedef struct method {
     int (*dense)(const double *state, double t, double *y);
     int (*event)(double *state, wheelset_event g, void *user, int direction, double t_after,
                  int *found, double *t_root, double *y_root);
+    int (*until)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
+                 const wheelset_rk45_opts *opts, wheelset_event g, void *g_user, int direction,
+                 double *work, wheelset_rk45_stats *stats);
+    int (*interval)(const double *state, double *t_start, double *t_end);
 } method;
 
 /* through checked wrappers: every code must be in the function's documented
@@ -43,10 +49,11 @@ WS_DOC_CHECKED_METHOD(rk45)
 WS_DOC_CHECKED_METHOD(dop853)
 static const method methods[2] = {
     { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45, ws_doc_chk_rk45_init,
-      ws_doc_chk_rk45_step, ws_doc_chk_rk45_get, ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event },
+      ws_doc_chk_rk45_step, ws_doc_chk_rk45_get, ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event,
+      ws_doc_chk_rk45_until, ws_doc_chk_rk45_interval },
     { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853, ws_doc_chk_dop853_init,
       ws_doc_chk_dop853_step, ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
-      ws_doc_chk_dop853_event },
+      ws_doc_chk_dop853_event, ws_doc_chk_dop853_until, ws_doc_chk_dop853_interval },
 };
 
 typedef struct sys {
@@ -318,6 +325,38 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (rc == WHEELSET_OK && t != t1)
                 fz_fail(M->name, "OK but t != t_end", rc);
         }
+        /* the _until driver with the same arguments: g and direction from
+         * the work length and n (ev_mode 0: psi, 1: t - 0.3, 3: overflow to
+         * Inf, 4: g returns 4) */
+        ev_mode = (int)(wlen % 6u) - 1;
+        if (ev_mode < 0)
+            ev_mode = 0;
+        t = t0;
+        memset(&st, FZ_SENTINEL, sizeof st);
+        st.size = sizeof st;
+        stsave = st;
+        s.calls = 0;
+        memcpy(y, y0, sizeof y);
+        rc = M->until(rhs, &s, n, &t, t1, y, &o, event_g, NULL, (int)(n % 3u) - 1, work, &st);
+        if (rc != WHEELSET_EVENT && (rc > 0 || !documented_fail(rc == 0 ? WHEELSET_EINVAL : rc)))
+            fz_fail("until", "undocumented code", rc);
+        if (bad != (rc == WHEELSET_EINVAL))
+            fz_fail("until", bad ? "invalid argument not refused with EINVAL"
+                                 : "EINVAL for valid arguments", rc);
+        if (rc == WHEELSET_EINVAL) {
+            if (memcmp(y, y0, sizeof y) != 0 || memcmp(&t, &t0, sizeof t) != 0
+                || memcmp(&st, &stsave, sizeof st) != 0)
+                fz_fail("until", "EINVAL but t, y or stats written", rc);
+        } else {
+            if (!isfinite(t) || !finite_n(y, n) || !isfinite(st.h_last))
+                fz_fail("until", "non-finite root or last accepted point", rc);
+            if (!between(t, t0, t1))
+                fz_fail("until", "t outside [t0, t_end]", rc);
+            if (rc == WHEELSET_OK && t != t1)
+                fz_fail("until", "OK but t != t_end", rc);
+            if (rc == WHEELSET_EVENT && t == t0)
+                fz_fail("until", "an event at the start point", rc);
+        }
     }
 
     /* ------------------------------------------------- stepping interface */
@@ -363,6 +402,21 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     fz_fail(M == &methods[0] ? "wheelset_rk45_step" : "wheelset_dop853_step", "t not moving from t0 towards t_end", rc);
                 tprev = t;
             }
+            {
+                /* the last step: ends at the current t, inside [t0, t_end] */
+                double ia, ib;
+                memset(&ia, FZ_SENTINEL, sizeof ia);
+                memset(&ib, FZ_SENTINEL, sizeof ib);
+                rc = M->interval(state, &ia, &ib);
+                if (rc == WHEELSET_OK) {
+                    if (!isfinite(ia) || !isfinite(ib)
+                        || ((clobber & 0xC0) != 0xC0 && (ib != tprev || !between(ia, t0, ib))))
+                        fz_fail("interval", "OK with a bad interval", rc);
+                } else if (rc != WHEELSET_EINVAL || !fz_is_sentinel((const unsigned char *)&ia, sizeof ia)
+                           || !fz_is_sentinel((const unsigned char *)&ib, sizeof ib)) {
+                    fz_fail("interval", "bad code or outputs written on failure", rc);
+                }
+            }
             /* dense output at a fuzzed time: in the step, or anything */
             tq = (b & 1u) ? fz_double(&r) : tprev;
             memset(yr, FZ_SENTINEL, sizeof yr);
@@ -385,7 +439,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 double ta = (b & 16u) ? fz_double(&r) : t0;
                 int dir = (int)(fz_byte(&r)) - 128;
                 rc = M->event(state, event_g, NULL, dir, ta, &found, &tr, yr);
-                if (!isfinite(ta) && rc != WHEELSET_EINVAL)
+                /* -Inf: from the start of the step (since 1.1) */
+                if (!isfinite(ta) && ta != -HUGE_VAL && rc != WHEELSET_EINVAL)
                     fz_fail(M == &methods[0] ? "wheelset_rk45_event" : "wheelset_dop853_event", "non-finite t_after accepted", rc);
             }
             if (rc == WHEELSET_OK) {

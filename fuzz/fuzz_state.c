@@ -1,6 +1,6 @@
 /* fuzz_state.c - libFuzzer harness: a model and a state (psi, theta) from the
  * input; calls every state function of the core (contact solver, S, X, Z, Y,
- * the four wheelset_rhs callbacks, the domain classification, the apex and
+ * their Jacobians, the four wheelset_rhs callbacks, the domain classification, the apex and
  * base-circle curves on every branch including invalid ones) and checks the
  * contract of wheelset.h (see fuzz_common.h). */
 #include "fuzz_common.h"
@@ -24,6 +24,21 @@ static int f_Y(const void *c, unsigned char *o)
     double q[4];
     q[0] = CX(c)->x; q[1] = CX(c)->phi; q[2] = CX(c)->psi; q[3] = CX(c)->theta;
     return wheelset_field_Y(CX(c)->mp, q, OD(o));
+}
+static int f_jX(const void *c, unsigned char *o) { return wheelset_jacobian_X(CX(c)->mp, CX(c)->psi, CX(c)->theta, OD(o)); }
+static int f_jZ(const void *c, unsigned char *o) { return wheelset_jacobian_Z(CX(c)->mp, CX(c)->psi, CX(c)->theta, OD(o)); }
+static int f_jY(const void *c, unsigned char *o)
+{
+    double q[4];
+    q[0] = CX(c)->x; q[1] = CX(c)->phi; q[2] = CX(c)->psi; q[3] = CX(c)->theta;
+    return wheelset_jacobian_Y(CX(c)->mp, q, OD(o));
+}
+/* A Jacobian returns its field's code, or (field OK) its own overflow code. */
+static void same_code(const char *fn, int rc_jac, int rc_field, int overflow_code)
+{
+    if (rc_field != WHEELSET_OK ? rc_jac != rc_field
+                                : rc_jac != WHEELSET_OK && rc_jac != overflow_code)
+        fz_fail(fn, "code differs from the field's", rc_jac);
 }
 static int f_rhsX(const void *c, unsigned char *o)
 {
@@ -82,7 +97,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_reader r;
     ctx c;
     unsigned sel;
-    int rc, fps, fall, rc_branch;
+    int rc, rc_f, fps, fall, rc_branch;
     static const int branches[] = { 1, -1, 2, -2, 0, 3, -3, 1000 };
     memset(&c, 0, sizeof c);
     r.p = data;
@@ -103,14 +118,23 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     classes("wheelset_contact_solve", rc, &c, fps, 0, 0);
     rc = fz_run("wheelset_speed_S", f_speed, &c, 1, 0);
     classes("wheelset_speed_S", rc, &c, fps, 0, 0);
-    rc = fz_run("wheelset_field_X", f_X, &c, 2, 0);
+    rc = rc_f = fz_run("wheelset_field_X", f_X, &c, 2, 0);
     classes("wheelset_field_X", rc, &c, fps, 0, 0);
-    rc = fz_run("wheelset_field_Z", f_Z, &c, 2, 0);
+    rc = fz_run("wheelset_jacobian_X", f_jX, &c, 4, 0);
+    classes("wheelset_jacobian_X", rc, &c, fps, 0, 0);
+    same_code("wheelset_jacobian_X", rc, rc_f, WHEELSET_ESINGULAR);
+    rc = rc_f = fz_run("wheelset_field_Z", f_Z, &c, 2, 0);
     classes("wheelset_field_Z", rc, &c, fps, 0, 0);
     if (rc == WHEELSET_ESINGULAR)
         fz_fail("wheelset_field_Z", "documented as regular (no ESINGULAR)", rc);
-    rc = fz_run("wheelset_field_Y", f_Y, &c, 4, 0);
+    rc = fz_run("wheelset_jacobian_Z", f_jZ, &c, 4, 0);
+    classes("wheelset_jacobian_Z", rc, &c, fps, 0, 0);
+    same_code("wheelset_jacobian_Z", rc, rc_f, WHEELSET_EDOMAIN);
+    rc = rc_f = fz_run("wheelset_field_Y", f_Y, &c, 4, 0);
     classes("wheelset_field_Y", rc, &c, fall, 0, 0);
+    rc = fz_run("wheelset_jacobian_Y", f_jY, &c, 16, 0);
+    classes("wheelset_jacobian_Y", rc, &c, fall, 0, 0);
+    same_code("wheelset_jacobian_Y", rc, rc_f, WHEELSET_ESINGULAR);
     rc = fz_run("wheelset_rhs_X", f_rhsX, &c, 2, 1);
     classes("wheelset_rhs_X", rc, &c, fps, 1, 0);
     rc = fz_run("wheelset_rhs_Z", f_rhsZ, &c, 2, 1);

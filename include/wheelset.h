@@ -17,12 +17,14 @@
  * Conventions
  *   - Every function is pure and reentrant: no global or static mutable
  *     state, no allocation, no I/O, no errno.  Results go to out-pointers.
- *   - Functions return WHEELSET_OK (0) or a negative WHEELSET_E* code.  On
- *     failure the outputs are left untouched; WHEELSET_OK is never returned
- *     with a non-finite output.  A line of each function's comment, of
- *     the form "Error codes: LIST.", lists every code it can return
- *     besides WHEELSET_OK, and no other is returned (the test suite checks
- *     every code it sees against these lines).
+ *   - Functions return WHEELSET_OK (0), WHEELSET_EVENT (1: only the
+ *     wheelset_*_until drivers, stopped at an event root) or a negative
+ *     WHEELSET_E* code.  On failure the outputs are left untouched;
+ *     WHEELSET_OK and WHEELSET_EVENT are never returned with a non-finite
+ *     output.  A line of each function's comment, of the form "Error codes:
+ *     LIST.", lists every code it can return besides WHEELSET_OK
+ *     (WHEELSET_EVENT included), and no other is returned (the test suite
+ *     checks every code it sees against these lines).
  *   - Angles in radians.  In the dimensionless API lengths are in units of d
  *     (half the distance of the rail axes); time is physical: V = v h / d has
  *     unit 1/s, fields are rates in 1/s.
@@ -86,6 +88,7 @@ WHEELSET_API int wheelset_version(void);
 #define WHEELSET_EMAXSTEPS  (-5) /* step limit reached */
 #define WHEELSET_ECALLBACK  (-6) /* the user's right-hand side returned non-zero */
 #define WHEELSET_ENOCONV    (-7) /* an iteration or quadrature did not converge */
+#define WHEELSET_EVENT        1  /* not an error: an _until driver stopped at an event root */
 
 /* A static, never NULL, English description of code ("unknown error code"
  * for codes the library does not know). */
@@ -203,6 +206,35 @@ WHEELSET_API int wheelset_rhs_X(double t, const double *y, double *dydt, void *u
 WHEELSET_API int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user);
 WHEELSET_API int wheelset_rhs_Y(double t, const double *y, double *dydt, void *user);
 WHEELSET_API int wheelset_rhs_XT(double t, const double *y, double *dydt, void *user);
+
+/* ------------------------------------------------- Jacobians (since 1.1) */
+
+/* Analytic Jacobians of the fields above, for implicit and stiff solvers
+ * (CVODE, IDA, BDF codes: see wheelset_jacobian_X(3)), row-major:
+ *   wheelset_jacobian_X: J = {d psi'/d psi, d psi'/d theta,
+ *                             d theta'/d psi, d theta'/d theta} [1/s];
+ *   wheelset_jacobian_Z: the same for Z = X/S (derivatives w.r.t. tau);
+ *   wheelset_jacobian_Y: J[4 i + j] = d(dq_i/dt)/d q_j [1/s],
+ *                        q = (x/d, phi, psi, theta) (rows 0 and columns 0,
+ *                        1 are zero: x/d and phi are cyclic).
+ * Closed forms (tests/derive/jacobians.py) without cancellation; error
+ * below 1e-13 relative to the largest entry of each row, or where an entry
+ * is ill-conditioned in psi, theta, h, k - 1 + l, 1 - l (next to the
+ * singular curves and the tangency, or with k - 1 + l near 1e-15) below
+ * 0.4 DBL_EPSILON times its condition number (tests/test_jacobian.c,
+ * against an mpmath reference); cost 1.1 to 1.6 evaluations of the field
+ * in instructions, 1.0 to 2.0 timed (bench/bench_fields.c).  The same domain, checks
+ * and codes as wheelset_field_X, _Z, _Y; also ESINGULAR (X, Y) or EDOMAIN
+ * (Z) where an entry would overflow.  J is untouched on error.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR. */
+WHEELSET_API int wheelset_jacobian_X(const wheelset_model *m, double psi, double theta, double J[4]);
+WHEELSET_API int wheelset_jacobian_Y(const wheelset_model *m, const double q[4], double J[16]);
+
+/* wheelset_jacobian_Z: as wheelset_jacobian_X for the field Z; regular
+ * across the singular curves of S (no ESINGULAR), EDOMAIN also where Z2 or
+ * an entry would overflow.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
+WHEELSET_API int wheelset_jacobian_Z(const wheelset_model *m, double psi, double theta, double J[4]);
 
 /* ------------------------------------------ linear and third-order analysis */
 
@@ -556,8 +588,9 @@ WHEELSET_API int wheelset_rk45_dense(const double *state, double t, double *y);
 typedef int (*wheelset_event)(double t, const double *y, double *g, void *user);
 
 /* Event location in the last accepted step: the first root of g(t, y(t)),
- * y the dense output, in (t_after, t_step_end] (t_after before the step
- * means its start), crossing in the given direction (> 0: g rising from < 0,
+ * y the dense output, in (t_after, t_step_end] (t_after before the step,
+ * or -INFINITY in either direction of integration, means its start: the
+ * interval is wheelset_rk45_interval's), crossing in the given direction (> 0: g rising from < 0,
  * < 0: falling from > 0, 0: both).  g is sampled at 8 equal subintervals of
  * the step, so two sign changes more than h/8 apart are both found; the root
  * is refined on the interpolant (Illinois with bisection safeguard) to
@@ -568,7 +601,7 @@ typedef int (*wheelset_event)(double t, const double *y, double *g, void *user);
  * new event.  On success *found = 1, *t_root and y_root (n doubles) are set,
  * or *found = 0 and they are untouched.  The state's scratch space is
  * written (hence not const); the integration is not affected.
- * Errors: EINVAL (NULL, non-finite t_after, state not initialised),
+ * Errors: EINVAL (NULL, t_after NaN or +Inf, state not initialised),
  * ECALLBACK (g returned non-zero or a non-finite value), EDOMAIN (the
  * interpolant overflows).
  * Error codes: WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_EDOMAIN. */
@@ -625,6 +658,54 @@ WHEELSET_API int wheelset_dop853_event(double *state, wheelset_event g, void *us
                                        int direction, double t_after, int *found,
                                        double *t_root, double *y_root);
 
+/* ------------------------------------- terminal events, the step interval */
+
+/* Drivers with a terminal event (since 1.1): integrate as wheelset_rk45 /
+ * wheelset_dop853 from *t to t_end, stopping at the first root of g(t, y)
+ * crossing in direction (> 0 rising from < 0, < 0 falling from > 0, 0 both),
+ * whichever comes first (rising and falling along the direction of
+ * integration).  Each accepted step is searched as by
+ * wheelset_rk45_event (8 samples of the dense output, Illinois refinement to
+ * 1e-13 |h| + 4 eps |t|, t_root on the far side of the sign change):
+ *   - WHEELSET_EVENT: *t = t_root, y = the dense output at it (accurate to
+ *     about the tolerances, as the solution itself), stats as at the end of
+ *     the step that holds the root (h_last its size).  A root exactly at
+ *     t_end is an event.  Calling again from the returned (*t, y) finds the
+ *     next root: a zero of g at the start point is never an event;
+ *   - WHEELSET_OK: t_end reached with no root (*t = t_end);
+ *   - every other code as wheelset_rk45, with *t, y at the last accepted
+ *     point; g failing (non-zero return, non-finite value) is ECALLBACK,
+ *     and EDOMAIN when the interpolant overflows inside a step (values near
+ *     DBL_MAX; dop853 rejects such a step instead, as its stepping
+ *     interface does, which may end in ESTEP).
+ * t_end == *t returns WHEELSET_OK without calling f or g.  Otherwise g is
+ * called once at the start point and 8 times per accepted step (plus the
+ * refinement, about 10 calls, once); no extra call of f for rk45 (its dense
+ * output is free), 3 per accepted step for dop853 (15 instead of 12); the
+ * steps are those of wheelset_rk45 / wheelset_dop853 with the same
+ * arguments, so before the root the solution is the same, bit for bit.
+ * work: wheelset_rk45_work_len(n) / wheelset_dop853_work_len(n) doubles.
+ * Errors: EINVAL as wheelset_rk45 or NULL g (nothing written).
+ * Error codes: WHEELSET_EVENT, WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_ESTEP,
+ *   WHEELSET_EMAXSTEPS, WHEELSET_EDOMAIN. */
+WHEELSET_API int wheelset_rk45_until(wheelset_rhs f, void *user, size_t n, double *t,
+                                     double t_end, double *y, const wheelset_rk45_opts *opts,
+                                     wheelset_event g, void *g_user, int direction,
+                                     double *work, wheelset_rk45_stats *stats);
+WHEELSET_API int wheelset_dop853_until(wheelset_rhs f, void *user, size_t n, double *t,
+                                       double t_end, double *y, const wheelset_rk45_opts *opts,
+                                       wheelset_event g, void *g_user, int direction,
+                                       double *work, wheelset_rk45_stats *stats);
+
+/* The last accepted step [*t_start, *t_end] of a stepping state (since 1.1;
+ * *t_end is the current t, *t_start > *t_end when integrating backwards;
+ * before any step both are the current t), the interval of wheelset_rk45_dense and of
+ * wheelset_rk45_event with t_after = -INFINITY.  Either pointer may be NULL.
+ * EINVAL when state is NULL or not initialised (nothing written).
+ * Error codes: WHEELSET_EINVAL. */
+WHEELSET_API int wheelset_rk45_interval(const double *state, double *t_start, double *t_end);
+WHEELSET_API int wheelset_dop853_interval(const double *state, double *t_start, double *t_end);
+
 /* ------------------------------------------------------ beyond the thesis */
 
 /* The full nonlinear system is conservative (ERRATA, "First integral"; the
@@ -644,10 +725,13 @@ WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double 
 /* Exact period T [s] of the hunting orbit through (A, 0), by quadrature of
  * the ERRATA integral on the invariant (independent of the integrators),
  * for every physical model and 0 < |A| <= A_max: relative error below 1e-13
- * (measured against a 100-digit reference on log-uniform random models of
- * the box h in [1e-8, 1e3], l in [0, 1 - 1e-15], k - 1 + l in [1e-15, 1e6];
- * docs/PERFORMANCE.md).  Every cancelling difference (1 - cos theta, k - G,
- * 1 - l, k - 1 + l) is formed directly.  A = 0 gives 2 pi/omega;
+ * (measured against a 100-digit reference, confirmed at 200 digits, on
+ * 508 log-uniform random models of the box h in [1e-8, 1e3],
+ * l in [0, 1 - 1e-15], k - 1 + l in [1e-15, 1e6]: at most 5.7e-15;
+ * docs/PERFORMANCE.md).  Trapezoidal rule, or near the separatrix and
+ * near tangency a sinh-mapped adaptive Gauss-Kronrod 7-15 rule.  Every
+ * cancelling difference (1 - cos theta, k - G, 1 - l, k - 1 + l) is
+ * formed directly.  A = 0 gives 2 pi/omega;
  * T(-A) = T(A); V < 0 gives the same T as |V|.  Bounded work: at most
  * 808 evaluations of the orbit (typically about 20), each a closed form or, where
  * that would cancel, a Gauss-Legendre sum of at most 512 terms.  Errors:
@@ -666,13 +750,37 @@ WHEELSET_API int wheelset_period(const wheelset_model *m, double A, double *T);
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda);
 
+/* Sensitivities of the exact hunting results (since 1.1).
+ * wheelset_period_sens: T as wheelset_period (bit-identical) and
+ * dT = {dT/dA [s/rad], dT/dh, dT/dk, dT/dl [s], dT/dV [s^2/m]}, by
+ * differentiation under the integral sign at the period's own quadrature
+ * nodes (forward-mode, not finite differences); dT/dV = -T/V exactly.
+ * dT/dA is odd in A and 0 at A = 0, where the others are those of Lorant's
+ * 2 pi/omega.  After the period has settled, the rules go on (at most 128
+ * intervals or 32 panels) until the partials' error estimates are below
+ * 1e-9 of the largest partial.  Accuracy: 1e-11 relative to the largest
+ * entry (measured against an mpmath reference at 60 and 90 digits,
+ * docs/PERFORMANCE.md).
+ * wheelset_wavelength_sens: lambda as wheelset_wavelength and
+ * dl = {dlambda/dA [m/rad], dlambda/dR, dlambda/dalpha [m/rad],
+ * dlambda/dr, dlambda/dd [1], dlambda/dv = 0}, by the chain rule through
+ * wheelset_model_from_geometry.  Outputs untouched on error.  Errors:
+ * EINVAL (NULL, non-finite A, non-physical model or geometry), EDOMAIN as
+ * wheelset_period (V = 0 for the period, |A| > A_max, overflow), ENOCONV as
+ * wheelset_period or when the partials' quadrature sums do not settle.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
+WHEELSET_API int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT[5]);
+WHEELSET_API int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambda,
+                                          double dl[6]);
+
 /* Largest yaw amplitude A_max [rad] whose orbit through (A, 0) is closed
  * (below the separatrix through the saddles psi_3,4, where they exist, and
  * inside |h tan psi| < 1) and satisfies the apex (3.1.6) and base-circle
  * (3.1.8) conditions; its orbit touches the boundary of the physical region.
  * wheelset_period succeeds at A_max and returns EDOMAIN above it.  Depends on
  * h, k, l only.  Accuracy: within a few ulp of the true boundary (margins
- * within rounding of zero are decided in double-double).  Bounded work: a
+ * within rounding of zero are decided in double-double; on the period's
+ * reference models 500 of 508 exact, the rest 1 ulp below).  Bounded work: a
  * bisection on the bit patterns (at most 63 steps) of the predicate of
  * wheelset_period (at most 208 orbit evaluations each).  Errors: EINVAL
  * (NULL, non-physical m), EDOMAIN (no verifiable positive amplitude: only

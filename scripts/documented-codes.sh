@@ -8,9 +8,10 @@
 #   Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN.
 #   Error codes of wheelset_f, wheelset_g: WHEELSET_EINVAL.
 #   Error codes: none.
-# The codes are WHEELSET_E* macros the header defines, or +1 (the
-# "retry with a smaller step" of a wheelset_rhs); WHEELSET_OK is always
-# allowed and not listed; "none" says the int result is not a status code.
+# The codes are WHEELSET_E* macros the header defines (WHEELSET_EVENT, the
+# positive code of the _until drivers, included), or +1 (the "retry with a
+# smaller step" of a wheelset_rhs); WHEELSET_OK is always allowed and not
+# listed; "none" says the int result is not a status code.
 # A line applies to the WHEELSET_API functions declared after its comment,
 # up to the next comment that follows code; "of NAME, ..." restricts it to
 # those names (each must be declared there), the plain form covers the

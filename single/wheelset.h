@@ -50,12 +50,14 @@
  * Conventions
  *   - Every function is pure and reentrant: no global or static mutable
  *     state, no allocation, no I/O, no errno.  Results go to out-pointers.
- *   - Functions return WHEELSET_OK (0) or a negative WHEELSET_E* code.  On
- *     failure the outputs are left untouched; WHEELSET_OK is never returned
- *     with a non-finite output.  A line of each function's comment, of
- *     the form "Error codes: LIST.", lists every code it can return
- *     besides WHEELSET_OK, and no other is returned (the test suite checks
- *     every code it sees against these lines).
+ *   - Functions return WHEELSET_OK (0), WHEELSET_EVENT (1: only the
+ *     wheelset_*_until drivers, stopped at an event root) or a negative
+ *     WHEELSET_E* code.  On failure the outputs are left untouched;
+ *     WHEELSET_OK and WHEELSET_EVENT are never returned with a non-finite
+ *     output.  A line of each function's comment, of the form "Error codes:
+ *     LIST.", lists every code it can return besides WHEELSET_OK
+ *     (WHEELSET_EVENT included), and no other is returned (the test suite
+ *     checks every code it sees against these lines).
  *   - Angles in radians.  In the dimensionless API lengths are in units of d
  *     (half the distance of the rail axes); time is physical: V = v h / d has
  *     unit 1/s, fields are rates in 1/s.
@@ -119,6 +121,7 @@ WHEELSET_API int wheelset_version(void);
 #define WHEELSET_EMAXSTEPS  (-5) /* step limit reached */
 #define WHEELSET_ECALLBACK  (-6) /* the user's right-hand side returned non-zero */
 #define WHEELSET_ENOCONV    (-7) /* an iteration or quadrature did not converge */
+#define WHEELSET_EVENT        1  /* not an error: an _until driver stopped at an event root */
 
 /* A static, never NULL, English description of code ("unknown error code"
  * for codes the library does not know). */
@@ -236,6 +239,35 @@ WHEELSET_API int wheelset_rhs_X(double t, const double *y, double *dydt, void *u
 WHEELSET_API int wheelset_rhs_Z(double t, const double *y, double *dydt, void *user);
 WHEELSET_API int wheelset_rhs_Y(double t, const double *y, double *dydt, void *user);
 WHEELSET_API int wheelset_rhs_XT(double t, const double *y, double *dydt, void *user);
+
+/* ------------------------------------------------- Jacobians (since 1.1) */
+
+/* Analytic Jacobians of the fields above, for implicit and stiff solvers
+ * (CVODE, IDA, BDF codes: see wheelset_jacobian_X(3)), row-major:
+ *   wheelset_jacobian_X: J = {d psi'/d psi, d psi'/d theta,
+ *                             d theta'/d psi, d theta'/d theta} [1/s];
+ *   wheelset_jacobian_Z: the same for Z = X/S (derivatives w.r.t. tau);
+ *   wheelset_jacobian_Y: J[4 i + j] = d(dq_i/dt)/d q_j [1/s],
+ *                        q = (x/d, phi, psi, theta) (rows 0 and columns 0,
+ *                        1 are zero: x/d and phi are cyclic).
+ * Closed forms (tests/derive/jacobians.py) without cancellation; error
+ * below 1e-13 relative to the largest entry of each row, or where an entry
+ * is ill-conditioned in psi, theta, h, k - 1 + l, 1 - l (next to the
+ * singular curves and the tangency, or with k - 1 + l near 1e-15) below
+ * 0.4 DBL_EPSILON times its condition number (tests/test_jacobian.c,
+ * against an mpmath reference); cost 1.1 to 1.6 evaluations of the field
+ * in instructions, 1.0 to 2.0 timed (bench/bench_fields.c).  The same domain, checks
+ * and codes as wheelset_field_X, _Z, _Y; also ESINGULAR (X, Y) or EDOMAIN
+ * (Z) where an entry would overflow.  J is untouched on error.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR. */
+WHEELSET_API int wheelset_jacobian_X(const wheelset_model *m, double psi, double theta, double J[4]);
+WHEELSET_API int wheelset_jacobian_Y(const wheelset_model *m, const double q[4], double J[16]);
+
+/* wheelset_jacobian_Z: as wheelset_jacobian_X for the field Z; regular
+ * across the singular curves of S (no ESINGULAR), EDOMAIN also where Z2 or
+ * an entry would overflow.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
+WHEELSET_API int wheelset_jacobian_Z(const wheelset_model *m, double psi, double theta, double J[4]);
 
 /* ------------------------------------------ linear and third-order analysis */
 
@@ -589,8 +621,9 @@ WHEELSET_API int wheelset_rk45_dense(const double *state, double t, double *y);
 typedef int (*wheelset_event)(double t, const double *y, double *g, void *user);
 
 /* Event location in the last accepted step: the first root of g(t, y(t)),
- * y the dense output, in (t_after, t_step_end] (t_after before the step
- * means its start), crossing in the given direction (> 0: g rising from < 0,
+ * y the dense output, in (t_after, t_step_end] (t_after before the step,
+ * or -INFINITY in either direction of integration, means its start: the
+ * interval is wheelset_rk45_interval's), crossing in the given direction (> 0: g rising from < 0,
  * < 0: falling from > 0, 0: both).  g is sampled at 8 equal subintervals of
  * the step, so two sign changes more than h/8 apart are both found; the root
  * is refined on the interpolant (Illinois with bisection safeguard) to
@@ -601,7 +634,7 @@ typedef int (*wheelset_event)(double t, const double *y, double *g, void *user);
  * new event.  On success *found = 1, *t_root and y_root (n doubles) are set,
  * or *found = 0 and they are untouched.  The state's scratch space is
  * written (hence not const); the integration is not affected.
- * Errors: EINVAL (NULL, non-finite t_after, state not initialised),
+ * Errors: EINVAL (NULL, t_after NaN or +Inf, state not initialised),
  * ECALLBACK (g returned non-zero or a non-finite value), EDOMAIN (the
  * interpolant overflows).
  * Error codes: WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_EDOMAIN. */
@@ -658,6 +691,54 @@ WHEELSET_API int wheelset_dop853_event(double *state, wheelset_event g, void *us
                                        int direction, double t_after, int *found,
                                        double *t_root, double *y_root);
 
+/* ------------------------------------- terminal events, the step interval */
+
+/* Drivers with a terminal event (since 1.1): integrate as wheelset_rk45 /
+ * wheelset_dop853 from *t to t_end, stopping at the first root of g(t, y)
+ * crossing in direction (> 0 rising from < 0, < 0 falling from > 0, 0 both),
+ * whichever comes first (rising and falling along the direction of
+ * integration).  Each accepted step is searched as by
+ * wheelset_rk45_event (8 samples of the dense output, Illinois refinement to
+ * 1e-13 |h| + 4 eps |t|, t_root on the far side of the sign change):
+ *   - WHEELSET_EVENT: *t = t_root, y = the dense output at it (accurate to
+ *     about the tolerances, as the solution itself), stats as at the end of
+ *     the step that holds the root (h_last its size).  A root exactly at
+ *     t_end is an event.  Calling again from the returned (*t, y) finds the
+ *     next root: a zero of g at the start point is never an event;
+ *   - WHEELSET_OK: t_end reached with no root (*t = t_end);
+ *   - every other code as wheelset_rk45, with *t, y at the last accepted
+ *     point; g failing (non-zero return, non-finite value) is ECALLBACK,
+ *     and EDOMAIN when the interpolant overflows inside a step (values near
+ *     DBL_MAX; dop853 rejects such a step instead, as its stepping
+ *     interface does, which may end in ESTEP).
+ * t_end == *t returns WHEELSET_OK without calling f or g.  Otherwise g is
+ * called once at the start point and 8 times per accepted step (plus the
+ * refinement, about 10 calls, once); no extra call of f for rk45 (its dense
+ * output is free), 3 per accepted step for dop853 (15 instead of 12); the
+ * steps are those of wheelset_rk45 / wheelset_dop853 with the same
+ * arguments, so before the root the solution is the same, bit for bit.
+ * work: wheelset_rk45_work_len(n) / wheelset_dop853_work_len(n) doubles.
+ * Errors: EINVAL as wheelset_rk45 or NULL g (nothing written).
+ * Error codes: WHEELSET_EVENT, WHEELSET_EINVAL, WHEELSET_ECALLBACK, WHEELSET_ESTEP,
+ *   WHEELSET_EMAXSTEPS, WHEELSET_EDOMAIN. */
+WHEELSET_API int wheelset_rk45_until(wheelset_rhs f, void *user, size_t n, double *t,
+                                     double t_end, double *y, const wheelset_rk45_opts *opts,
+                                     wheelset_event g, void *g_user, int direction,
+                                     double *work, wheelset_rk45_stats *stats);
+WHEELSET_API int wheelset_dop853_until(wheelset_rhs f, void *user, size_t n, double *t,
+                                       double t_end, double *y, const wheelset_rk45_opts *opts,
+                                       wheelset_event g, void *g_user, int direction,
+                                       double *work, wheelset_rk45_stats *stats);
+
+/* The last accepted step [*t_start, *t_end] of a stepping state (since 1.1;
+ * *t_end is the current t, *t_start > *t_end when integrating backwards;
+ * before any step both are the current t), the interval of wheelset_rk45_dense and of
+ * wheelset_rk45_event with t_after = -INFINITY.  Either pointer may be NULL.
+ * EINVAL when state is NULL or not initialised (nothing written).
+ * Error codes: WHEELSET_EINVAL. */
+WHEELSET_API int wheelset_rk45_interval(const double *state, double *t_start, double *t_end);
+WHEELSET_API int wheelset_dop853_interval(const double *state, double *t_start, double *t_end);
+
 /* ------------------------------------------------------ beyond the thesis */
 
 /* The full nonlinear system is conservative (ERRATA, "First integral"; the
@@ -677,10 +758,13 @@ WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double 
 /* Exact period T [s] of the hunting orbit through (A, 0), by quadrature of
  * the ERRATA integral on the invariant (independent of the integrators),
  * for every physical model and 0 < |A| <= A_max: relative error below 1e-13
- * (measured against a 100-digit reference on log-uniform random models of
- * the box h in [1e-8, 1e3], l in [0, 1 - 1e-15], k - 1 + l in [1e-15, 1e6];
- * docs/PERFORMANCE.md).  Every cancelling difference (1 - cos theta, k - G,
- * 1 - l, k - 1 + l) is formed directly.  A = 0 gives 2 pi/omega;
+ * (measured against a 100-digit reference, confirmed at 200 digits, on
+ * 508 log-uniform random models of the box h in [1e-8, 1e3],
+ * l in [0, 1 - 1e-15], k - 1 + l in [1e-15, 1e6]: at most 5.7e-15;
+ * docs/PERFORMANCE.md).  Trapezoidal rule, or near the separatrix and
+ * near tangency a sinh-mapped adaptive Gauss-Kronrod 7-15 rule.  Every
+ * cancelling difference (1 - cos theta, k - G, 1 - l, k - 1 + l) is
+ * formed directly.  A = 0 gives 2 pi/omega;
  * T(-A) = T(A); V < 0 gives the same T as |V|.  Bounded work: at most
  * 808 evaluations of the orbit (typically about 20), each a closed form or, where
  * that would cancel, a Gauss-Legendre sum of at most 512 terms.  Errors:
@@ -699,13 +783,37 @@ WHEELSET_API int wheelset_period(const wheelset_model *m, double A, double *T);
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, double *lambda);
 
+/* Sensitivities of the exact hunting results (since 1.1).
+ * wheelset_period_sens: T as wheelset_period (bit-identical) and
+ * dT = {dT/dA [s/rad], dT/dh, dT/dk, dT/dl [s], dT/dV [s^2/m]}, by
+ * differentiation under the integral sign at the period's own quadrature
+ * nodes (forward-mode, not finite differences); dT/dV = -T/V exactly.
+ * dT/dA is odd in A and 0 at A = 0, where the others are those of Lorant's
+ * 2 pi/omega.  After the period has settled, the rules go on (at most 128
+ * intervals or 32 panels) until the partials' error estimates are below
+ * 1e-9 of the largest partial.  Accuracy: 1e-11 relative to the largest
+ * entry (measured against an mpmath reference at 60 and 90 digits,
+ * docs/PERFORMANCE.md).
+ * wheelset_wavelength_sens: lambda as wheelset_wavelength and
+ * dl = {dlambda/dA [m/rad], dlambda/dR, dlambda/dalpha [m/rad],
+ * dlambda/dr, dlambda/dd [1], dlambda/dv = 0}, by the chain rule through
+ * wheelset_model_from_geometry.  Outputs untouched on error.  Errors:
+ * EINVAL (NULL, non-finite A, non-physical model or geometry), EDOMAIN as
+ * wheelset_period (V = 0 for the period, |A| > A_max, overflow), ENOCONV as
+ * wheelset_period or when the partials' quadrature sums do not settle.
+ * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
+WHEELSET_API int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT[5]);
+WHEELSET_API int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambda,
+                                          double dl[6]);
+
 /* Largest yaw amplitude A_max [rad] whose orbit through (A, 0) is closed
  * (below the separatrix through the saddles psi_3,4, where they exist, and
  * inside |h tan psi| < 1) and satisfies the apex (3.1.6) and base-circle
  * (3.1.8) conditions; its orbit touches the boundary of the physical region.
  * wheelset_period succeeds at A_max and returns EDOMAIN above it.  Depends on
  * h, k, l only.  Accuracy: within a few ulp of the true boundary (margins
- * within rounding of zero are decided in double-double).  Bounded work: a
+ * within rounding of zero are decided in double-double; on the period's
+ * reference models 500 of 508 exact, the rest 1 ulp below).  Bounded work: a
  * bisection on the bit patterns (at most 63 steps) of the predicate of
  * wheelset_period (at most 208 orbit evaluations each).  Errors: EINVAL
  * (NULL, non-physical m), EDOMAIN (no verifiable positive amplitude: only
@@ -801,9 +909,10 @@ static inline double ws_exp(double x)
     return x < WS_LOG_DBL_MIN ? 0.0 : exp(x);
 }
 
-static inline int ws_all_finite(const double *x, int n)
+/* 1 when x[0 .. n) are all finite (the one all-finite loop of the library). */
+static inline int ws_all_finite(const double *x, size_t n)
 {
-    int i;
+    size_t i;
     for (i = 0; i < n; i++)
         if (!ws_finite(x[i]))
             return 0;
@@ -1231,8 +1340,8 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
  * stage derivative (both used by the starting step); the rest is the
  * method's.  Counters are doubles, exact below 2^53.  The method files hold
  * the tableau, the step and the dense output's evaluation; ode.c holds the
- * options, the starting step, the state check, statistics, the driver,
- * dense output and event location.
+ * options, the starting step, the state check, statistics, the drivers
+ * (plain and until a terminal event), dense output and event location.
  */
 #ifndef WHEELSET_ODE_H
 #define WHEELSET_ODE_H
@@ -1258,7 +1367,8 @@ enum {
     H_NREJ,
     H_ERROLD,   /* rk45's err_old^2, in [1e-8, 1]; dop853 keeps the initial 1e-8 */
     H_REJECTED, /* 1 right after a rejection (no growth), else 0 */
-    H_DENSE,    /* 1 for a stepping state (dense output kept), 0 for the driver */
+    H_DENSE,    /* 1 for a stepping state and the until driver (dense output
+                 * kept), 0 for the plain driver */
     H_HAVESTEP, /* 1 once a step was accepted, else 0 */
     H_CHECK,    /* check word over the 19 words above (ws_ode_check_word): an
                  * integer in [0, 2^53), rewritten after every change */
@@ -1488,6 +1598,11 @@ static int ws_ode_get(const ws_ode_method *m, const double *state, double *t, do
 static int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *y);
 static int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *user,
                  int direction, double t_after, int *found, double *t_root, double *y_root);
+static int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                 void *g_user, int direction, double *work, wheelset_rk45_stats *stats);
+static int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start,
+                    double *t_end);
 
 #endif
 /* ---------------------------------------- end of src/ode.h */
@@ -1635,20 +1750,20 @@ static const double D[4][12] = {
 
 /* ---------------------------------------------------------------- step */
 
-/* ys = y + h sum_j a_j k_j over the row r */
-static void stage_state(double *s, size_t n, const row *r, double h)
+/* ys = y + h sum_j a_j k_j over the row r.  Expanded into loops unrolled
+ * by the compiler (the rows are constants): each stage becomes a fixed sum,
+ * with the same operations in the same order as the loop over the row. */
+WS_ALWAYS_INLINE void stage_state(double *s, size_t n, const row *r, double h)
 {
     const double *y = ws_ode_cvec(s, n, V_Y);
     double *ys = ws_ode_vec(s, n, V_YS);
-    const double *k[12];
     size_t i;
     int m;
-    for (m = 0; m < r->cnt; m++)
-        k[m] = ws_ode_cvec(s, n, (unsigned)r->j[m]);
     for (i = 0; i < n; i++) {
         double acc = 0.0;
+#pragma GCC unroll 12
         for (m = 0; m < r->cnt; m++)
-            acc += r->a[m] * k[m][i];
+            acc += r->a[m] * ws_ode_cvec(s, n, (unsigned)r->j[m])[i];
         ys[i] = y[i] + h * acc;
     }
 }
@@ -1681,31 +1796,30 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc_trial != WHEELSET_OK)
             return rc_trial;
 
-        /* stages 2..12 */
-        for (st = 2; st <= 12 && rc == 0; st++) {
+        /* stages 2..12, unrolled: A[st] is then a constant row (gcc and clang
+         * honour the pragma; another compiler keeps the loops) */
+#pragma GCC unroll 11
+        for (st = 2; st <= 12; st++) {
             stage_state(s, n, &A[st], h);
             rc = call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, C[st], h, t_new),
                       &calls);
+            if (rc != 0)
+                break;
         }
         if (rc == 0) {
             /* new solution (into ys), error estimate */
             const double *k1 = ws_ode_cvec(s, n, 1), *k9 = ws_ode_cvec(s, n, 9);
             const double *k12 = ws_ode_cvec(s, n, 12);
-            const double *ke[8];
             double err5 = 0.0, err3 = 0.0, deno;
             int m;
-            for (m = 0; m < 8; m++)
-                ke[m] = ws_ode_cvec(s, n, (unsigned)ER.j[m]);
             {
                 const row *b = &A[13];
-                const double *kb[8];
-                for (m = 0; m < 8; m++)
-                    kb[m] = ws_ode_cvec(s, n, (unsigned)b->j[m]);
                 for (i = 0; i < n; i++) {
                     double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
+#pragma GCC unroll 8
                     for (m = 0; m < 8; m++) {
-                        sb += b->a[m] * kb[m][i];
-                        e5 += ER.a[m] * ke[m][i];
+                        sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
+                        e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
                     }
                     e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
                     ynew = y[i] + h * sb;
@@ -1728,12 +1842,8 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             if (!bad && err <= 1.0) {
                 /* f at the new point: next k1 (FSAL); failure rejects */
                 rc = call(f, user, s, n, 13, t_new, &calls);
-                if (rc == 0) {
-                    const double *k13 = ws_ode_cvec(s, n, 13);
-                    for (i = 0; i < n; i++)
-                        if (!ws_finite(k13[i]))
-                            bad = 1;
-                }
+                if (rc == 0 && !ws_all_finite(ws_ode_cvec(s, n, 13), n))
+                    bad = 1;
             }
         }
         if (rc == 0 && !bad && err <= 1.0 && dense) {
@@ -1850,6 +1960,19 @@ int wheelset_dop853_event(double *state, wheelset_event g, void *user, int direc
                           double t_after, int *found, double *t_root, double *y_root)
 {
     return ws_ode_event(&DOP853, state, g, user, direction, t_after, found, t_root, y_root);
+}
+
+int wheelset_dop853_until(wheelset_rhs f, void *user, size_t n, double *t, double t_end,
+                          double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                          void *g_user, int direction, double *work, wheelset_rk45_stats *stats)
+{
+    return ws_ode_until(&DOP853, f, user, n, t, t_end, y, opts, g, g_user, direction, work,
+                        stats);
+}
+
+int wheelset_dop853_interval(const double *state, double *t_start, double *t_end)
+{
+    return ws_ode_interval(&DOP853, state, t_start, t_end);
 }
 #undef DB_HI
 #undef DB_LO
@@ -2099,6 +2222,179 @@ int wheelset_invariant(const wheelset_model *m, double psi, double theta, double
     return WHEELSET_OK;
 }
 
+/* ======================================================== src/jacobian.c */
+/* jacobian.c - analytic Jacobians of the fields X, Z, Y (issue 12; since 1.1).
+ *
+ * Method: with c = cos psi, s = sin psi, B = 1 + h^2, kG = k - G,
+ * cW2 = cos^2 psi - h^2 sin^2 psi, every factor is built from the quantities
+ * of the state (internal.h: 1 - cos psi and 1 - cos theta as
+ * sin^2/(1 + cos), cos^2 psi (k - G) from n(cos psi) and k - 1 + l,
+ * cos^2 psi G by ws_gc2) and one more of the same kind,
+ * P = cos psi cos theta - 2l = cos^2 psi G - l = ws_gc2(2l, ...)
+ * (tests/derive/jacobians.py derives and verifies these forms):
+ *   dG/dpsi = Gp = s P/c^3,  dW2/dpsi = W2p = -2 h^2 s/c^3,
+ *   dD/dpsi = h^2 Gp (kG - G) + sin^2 theta W2p,
+ *   dD/dtheta = sin theta (2 cos theta W^2 - h^2 (kG - G)/c),
+ *   psi' = -sin theta S: d log S = d log(W/c) - dD/D,
+ *   theta' = a0 s Q, a0 = V h^2 W/(c cW2), Q = kG/D: the factor kG of Z2 and
+ *     the one in D differentiated together, d Q = (D d kG - kG dD)/D^2, in
+ *     which the terms h^2 G kG d kG cancel analytically (the product rule
+ *     on S Z2 has 1/kG terms that cancel numerically near the saddles);
+ *   phi' = (V W/c) R, R = G/D, likewise (G cancels at theta = 0);
+ *   dZ2/dpsi = h^2 (kG c (1 + B s^2)/cW2 - s^2 P/c^3)/cW2,
+ *   dZ2/dtheta = h^2 s sin theta/(c cW2).
+ * 1 + B s^2 and d log(s W/(c cW2))/dpsi = (cW2 (1 + s^2) + B s^2 c^2)/
+ * (s c cW2) have positive terms only; kG - G is the difference of two
+ * quantities each formed without cancellation, as the condition of k - 2G
+ * requires.
+ */
+
+/* The parts of the Jacobian of Z, and the factors shared with X: three
+ * reciprocals instead of a dozen divisions (a Jacobian costs 1.1 to 1.6
+ * evaluations of its field in instructions; bench/bench_fields.c times it). */
+typedef struct jac_z {
+    double P;      /* cos psi cos theta - 2l */
+    double ic;     /* 1/cos psi */
+    double ic3;    /* 1/cos^3 psi */
+    double icW2;   /* 1/(cos^2 psi - h^2 sin^2 psi) */
+    double Z2, Z2p, Z2t;
+} jac_z;
+
+WS_ALWAYS_INLINE void jac_z_parts(const wheelset_model *m, const ws_state *s, jac_z *z)
+{
+    const double h2 = m->h * m->h;
+    const double c = s->cpsi, sn = s->spsi, s2 = sn * sn;
+    z->ic = 1.0 / c;
+    z->ic3 = z->ic * z->ic * z->ic;
+    z->icW2 = 1.0 / s->cW2;
+    z->P = ws_gc2(2.0 * m->l, s->upsi, c, s->uth, s->cth);
+    z->Z2 = ws_z2(m, s);
+    z->Z2p = h2 * (s->kG * c * (1.0 + (1.0 + h2) * s2) * z->icW2 - s2 * z->P * z->ic3) * z->icW2;
+    z->Z2t = h2 * sn * s->sth * (z->ic * z->icW2);
+}
+
+/* S (ws_field_X: ESINGULAR as the field) and the Jacobian of X in J
+ * (row-major); with g != NULL also d phi'/dpsi, d phi'/dtheta in g. */
+WS_ALWAYS_INLINE int jac_x_parts(const wheelset_model *m, const ws_state *s, const jac_z *z,
+                                 double *S, double J[4], double g[2])
+{
+    const double h2 = m->h * m->h, c = s->cpsi, sn = s->spsi, st = s->sth, st2 = st * st;
+    double X[2], iD, kmG, Gp, W2p, Dp, Dt, Lp, wc, a0, Q, Qp, Qt, st2W2, sc;
+    int rc = ws_field_X(m, s, S, X);
+    if (rc != WHEELSET_OK)
+        return rc;
+    iD = 1.0 / ws_denominator(m, s);
+    kmG = s->kG - s->G;
+    sc = st * z->ic;
+    Gp = sn * z->P * z->ic3;
+    W2p = -2.0 * h2 * sn * z->ic3;
+    Dp = h2 * Gp * kmG + st2 * W2p;
+    Dt = st * (2.0 * s->cth * s->W2 - h2 * kmG * z->ic);
+    wc = sn * z->ic - h2 * sn * (z->ic * z->icW2); /* d log(W/cos psi)/dpsi */
+    Lp = wc - Dp * iD;                             /* d log S/dpsi */
+    /* psi' = -sin theta S */
+    J[0] = *S * (-st * Lp);
+    J[1] = -*S * (s->cth - st * (Dt * iD));
+    /* theta' = a0 sin psi Q, a0 = V h^2 W/(c cW2), Q = kG/D: the factor kG of
+     * Z2 and the one in D differentiated together (no 1/kG terms that cancel) */
+    st2W2 = st2 * s->W2;
+    a0 = m->V * h2 * s->W * (z->ic * z->icW2);
+    Q = s->kG * iD;
+    Qp = -((Gp * (st2W2 + h2 * s->kG * s->kG) + s->kG * st2 * W2p) * iD) * iD;
+    Qt = (sc * (st2W2 + h2 * s->kG * s->kG - 2.0 * c * s->kG * s->cth * s->W2) * iD) * iD;
+    J[2] = a0 * ((s->cW2 * (1.0 + sn * sn) + (1.0 + h2) * sn * sn * c * c) * (z->ic * z->icW2) * Q
+                 + sn * Qp);
+    J[3] = a0 * sn * Qt;
+    if (g) {
+        /* phi' = (V W/c) R, R = G/D, likewise */
+        const double R = s->G * iD;
+        const double Rp = ((Gp * (st2W2 + h2 * s->G * s->G) - s->G * st2 * W2p) * iD) * iD;
+        const double Rt =
+            -((sc * (st2W2 + h2 * s->G * s->G + 2.0 * c * s->G * s->cth * s->W2)) * iD) * iD;
+        const double vw = m->V * s->W * z->ic;
+        g[0] = vw * (wc * R + Rp);
+        g[1] = vw * Rt;
+    }
+    return WHEELSET_OK;
+}
+
+int wheelset_jacobian_X(const wheelset_model *m, double psi, double theta, double J[4])
+{
+    ws_state s;
+    jac_z z;
+    double S, j[4];
+    int rc;
+    if (!J)
+        return WHEELSET_EINVAL; /* a NULL output first, as wheelset_field_X */
+    rc = ws_state_init_inline(m, psi, theta, &s);
+    if (rc != WHEELSET_OK)
+        return rc;
+    jac_z_parts(m, &s, &z);
+    rc = jac_x_parts(m, &s, &z, &S, j, NULL);
+    if (rc != WHEELSET_OK)
+        return rc;
+    if (!ws_all_finite(j, 4))
+        return WHEELSET_ESINGULAR;
+    J[0] = j[0];
+    J[1] = j[1];
+    J[2] = j[2];
+    J[3] = j[3];
+    return WHEELSET_OK;
+}
+
+int wheelset_jacobian_Z(const wheelset_model *m, double psi, double theta, double J[4])
+{
+    ws_state s;
+    jac_z z;
+    int rc;
+    if (!J)
+        return WHEELSET_EINVAL;
+    rc = ws_state_init_inline(m, psi, theta, &s);
+    if (rc != WHEELSET_OK)
+        return rc;
+    jac_z_parts(m, &s, &z);
+    if (!ws_finite(z.Z2) || !ws_finite(z.Z2p) || !ws_finite(z.Z2t))
+        return WHEELSET_EDOMAIN; /* as wheelset_field_Z for an overflowing Z2 */
+    J[0] = 0.0;
+    J[1] = -s.cth;
+    J[2] = z.Z2p;
+    J[3] = z.Z2t;
+    return WHEELSET_OK;
+}
+
+int wheelset_jacobian_Y(const wheelset_model *m, const double q[4], double J[16])
+{
+    ws_state s;
+    jac_z z;
+    double S, jx[4], g[2];
+    int rc, i;
+    if (!q || !J)
+        return WHEELSET_EINVAL;
+    if (!ws_finite(q[0]) || !ws_finite(q[1]))
+        return WHEELSET_EINVAL;
+    rc = ws_state_init_inline(m, q[2], q[3], &s);
+    if (rc != WHEELSET_OK)
+        return rc;
+    jac_z_parts(m, &s, &z);
+    rc = jac_x_parts(m, &s, &z, &S, jx, g);
+    if (rc != WHEELSET_OK)
+        return rc;
+    /* the field's own checks of x'/d = V/h and phi' = G S */
+    if (!ws_finite(m->V / m->h) || !ws_finite(s.G * S))
+        return WHEELSET_ESINGULAR;
+    if (!ws_all_finite(jx, 4) || !ws_all_finite(g, 2))
+        return WHEELSET_ESINGULAR;
+    for (i = 0; i < 16; i++)
+        J[i] = 0.0;
+    J[6] = g[0];
+    J[7] = g[1];
+    J[10] = jx[0];
+    J[11] = jx[1];
+    J[14] = jx[2];
+    J[15] = jx[3];
+    return WHEELSET_OK;
+}
+
 /* ======================================================== src/model.c */
 /* model.c - the dimensionless model and its validity (2.3.27), (2.3.64). */
 
@@ -2145,7 +2441,8 @@ int wheelset_model_from_geometry(const wheelset_geometry *g, wheelset_model *m)
 /*
  * ode.c - the method-independent part of the adaptive integrators
  * (rk45.c, dop853.c): options, the starting step, the state check,
- * statistics, the driver, dense output and event location.  A method is
+ * statistics, the drivers (plain and until a terminal event), dense
+ * output, event location and the step interval.  A method is
  * described by a ws_ode_method (ode.h): its magic number, its vectors, the
  * exponent of its starting step, its step and its interpolant.
  *
@@ -2412,9 +2709,8 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     if (!f || !y0 || !s || n == 0 || ws_ode_work_len(m, n) == 0 || !ws_rhs_len_ok(f, n)
         || !ws_finite(t0) || !ws_finite(t_end))
         return WHEELSET_EINVAL;
-    for (i = 0; i < n; i++)
-        if (!ws_finite(y0[i]))
-            return WHEELSET_EINVAL;
+    if (!ws_all_finite(y0, n))
+        return WHEELSET_EINVAL;
     if (read_opts(opts, &c) != WHEELSET_OK)
         return WHEELSET_EINVAL;
 
@@ -2447,9 +2743,8 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
         s[H_NFEV] = 1.0;
         if (rc != 0)
             return WHEELSET_ECALLBACK;
-        for (i = 0; i < n; i++)
-            if (!ws_finite(f0[i]))
-                return WHEELSET_ECALLBACK;
+        if (!ws_all_finite(f0, n))
+            return WHEELSET_ECALLBACK;
         if (c.h_init > 0.0) {
             h = fmin(fmin(c.h_init, c.h_max), ws_ode_absdiff(t_end, t0));
             h = t_end > t0 ? h : -h;
@@ -2491,30 +2786,81 @@ static void copy(double *dst, const double *src, size_t n)
         dst[i] = src[i];
 }
 
-int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
-                 double t_end, double *y, const wheelset_rk45_opts *opts, double *work,
-                 wheelset_rk45_stats *stats)
-{
-    int rc;
+/* A terminal event of a driver (ws_ode_until): g crossing in direction. */
+typedef struct ode_stop {
+    wheelset_event g;
+    void *user;
+    int direction;
+} ode_stop;
 
-    if (!t || !y || !work || !stats_ok(stats))
+static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
+                   double t, double *val);
+static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+                        void *user, int direction, double ta, double *ga, int *found,
+                        double *t_root);
+
+/* The driver of both methods, with a terminal event (stop != NULL: the
+ * state keeps the dense output, g is evaluated at the start point and
+ * searched in every accepted step; WHEELSET_EVENT with *t, y at the first
+ * root) or without. */
+static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
+                 double *work, wheelset_rk45_stats *stats)
+{
+    double ga = 0.0, root = 0.0;
+    int rc, found = 0;
+
+    if (!t || !y || !work || !stats_ok(stats) || (stop && !stop->g))
         return WHEELSET_EINVAL;
-    rc = start(m, f, user, n, *t, y, t_end, opts, work, 0);
+    rc = start(m, f, user, n, *t, y, t_end, opts, work, stop != NULL);
     if (rc == WHEELSET_EINVAL)
         return rc;
+    if (rc == WHEELSET_OK && stop && work[H_T] != t_end)
+        rc = event_g(m, work, n, stop->g, stop->user, work[H_T], &ga);
     if (rc == WHEELSET_OK) {
         const ws_ode_step_fn step = m->fn_step;
         while (work[H_T] != t_end) {
             rc = step(f, user, n, work);
             if (rc != WHEELSET_OK)
                 break;
+            if (stop) {
+                /* ga: g at the start of the step, then at its end */
+                rc = event_search(m, work, n, stop->g, stop->user, stop->direction,
+                                  work[H_TPREV], &ga, &found, &root);
+                if (rc != WHEELSET_OK || found)
+                    break;
+            }
         }
+    }
+    if (found) {
+        *t = root;
+        copy(y, ws_ode_cvec(work, n, m->v_scr), n); /* the interpolant at the root */
+        write_stats(work, stats);
+        return WHEELSET_EVENT;
     }
     /* the last accepted point, also on failure */
     *t = work[H_T];
     copy(y, ws_ode_cvec(work, n, WS_ODE_V_Y), n);
     write_stats(work, stats);
     return rc;
+}
+
+int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, double *work,
+                 wheelset_rk45_stats *stats)
+{
+    return drive(m, f, user, n, t, t_end, y, opts, NULL, work, stats);
+}
+
+int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                 void *g_user, int direction, double *work, wheelset_rk45_stats *stats)
+{
+    ode_stop stop;
+    stop.g = g;
+    stop.user = g_user;
+    stop.direction = direction;
+    return drive(m, f, user, n, t, t_end, y, opts, &stop, work, stats);
 }
 
 int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *state, double *t,
@@ -2528,10 +2874,8 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
         /* y and f(t, y) as the library stores them: finite, else damaged */
         const double *yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
         const double *fv = ws_ode_cvec(state, n, WS_ODE_V_F0);
-        size_t i;
-        for (i = 0; i < n; i++)
-            if (!ws_finite(yv[i]) || !ws_finite(fv[i]))
-                return WHEELSET_EINVAL;
+        if (!ws_all_finite(yv, n) || !ws_all_finite(fv, n))
+            return WHEELSET_EINVAL;
     }
     rc = m->fn_step(f, user, n, state);
     seal(state); /* the step changed the header, also on failure */
@@ -2547,19 +2891,30 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
 int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y,
                wheelset_rk45_stats *stats)
 {
-    size_t n = state_n(m, state), i;
+    size_t n = state_n(m, state);
     const double *yv;
     if (n == 0 || !stats_ok(stats))
         return WHEELSET_EINVAL;
     yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
-    for (i = 0; i < n; i++)
-        if (!ws_finite(yv[i]))
-            return WHEELSET_EINVAL; /* the library never stores such a y: damaged */
+    if (!ws_all_finite(yv, n))
+        return WHEELSET_EINVAL; /* the library never stores such a y: damaged */
     if (t)
         *t = state[H_T];
     if (y)
         copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
     write_stats(state, stats);
+    return WHEELSET_OK;
+}
+
+int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start, double *t_end)
+{
+    if (state_n(m, state) == 0)
+        return WHEELSET_EINVAL;
+    /* H_TPREV is the current t before any step */
+    if (t_start)
+        *t_start = state[H_TPREV];
+    if (t_end)
+        *t_end = state[H_T];
     return WHEELSET_OK;
 }
 
@@ -2601,9 +2956,8 @@ int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *
         const double *src = ws_ode_cvec(state, n,
                                         t == state[H_T] || state[H_HAVESTEP] == 0.0 ? WS_ODE_V_Y
                                                                                     : m->v_r1);
-        for (i = 0; i < n; i++)
-            if (!ws_finite(src[i]))
-                return WHEELSET_EDOMAIN;
+        if (!ws_all_finite(src, n))
+            return WHEELSET_EDOMAIN;
     } else {
         const double th = (t - state[H_TPREV]) / (state[H_T] - state[H_TPREV]);
         for (i = 0; i < n; i++)
@@ -2628,11 +2982,9 @@ static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g
 {
     double *scr = ws_ode_vec(s, n, m->v_scr);
     double v = 0.0;
-    size_t i;
     dense_eval(m, s, n, t, scr);
-    for (i = 0; i < n; i++)
-        if (!ws_finite(scr[i]))
-            return WHEELSET_EDOMAIN;
+    if (!ws_all_finite(scr, n))
+        return WHEELSET_EDOMAIN;
     if (g(t, scr, &v, user) != 0 || !ws_finite(v))
         return WHEELSET_ECALLBACK;
     *val = v;
@@ -2686,14 +3038,61 @@ static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_ev
     return WHEELSET_OK;
 }
 
+/* The first root of g crossing in direction in (ta, t] of the last step
+ * [t_prev, t] (ta inside it): g(ta) is *ga (the caller knows it); on return
+ * *found = 1, *t_root and the interpolant at it in the scratch vector v_scr,
+ * or *found = 0 and *ga = g at the end of the step.  One pass of
+ * EVENT_SAMPLES samples, then the refinement. */
+static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+                        void *user, int direction, double ta, double *ga, int *found,
+                        double *t_root)
+{
+    const double tp = s[H_TPREV], tc = s[H_T], dir = tc > tp ? 1.0 : -1.0;
+    double gta = *ga, root;
+    int sa = sgn(gta), rc;
+    size_t j;
+    for (j = 1; j <= EVENT_SAMPLES; j++) {
+        double tb = j == EVENT_SAMPLES ? tc
+                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
+        double gb;
+        int sb;
+        if (dir * (tb - ta) <= 0.0)
+            continue;
+        rc = event_g(m, s, n, g, user, tb, &gb);
+        if (rc != WHEELSET_OK)
+            return rc;
+        sb = sgn(gb);
+        if (sa != 0 && sb != sa) {
+            int crossing = sa < 0 ? 1 : -1;
+            if (direction == 0 || (direction > 0) == (crossing > 0)) {
+                rc = event_refine(m, s, n, g, user, ta, gta, tb, gb, &root);
+                if (rc != WHEELSET_OK)
+                    return rc;
+                dense_eval(m, s, n, root, ws_ode_vec(s, n, m->v_scr));
+                *t_root = root;
+                *found = 1;
+                return WHEELSET_OK;
+            }
+        }
+        ta = tb;
+        gta = gb;
+        sa = sb;
+    }
+    *ga = gta;
+    *found = 0;
+    return WHEELSET_OK;
+}
+
 int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *user,
                  int direction, double t_after, int *found, double *t_root, double *y_root)
 {
-    size_t n = state_n(m, state), j;
-    double tp, tc, dir, ta, ga, root;
-    int sa, rc;
+    size_t n = state_n(m, state);
+    double tp, tc, dir, ta, ga, root = 0.0;
+    int rc, fnd = 0;
 
-    if (n == 0 || !g || !found || !t_root || !y_root || !ws_finite(t_after))
+    /* t_after = -Inf: from the start of the last step, in either direction */
+    if (n == 0 || !g || !found || !t_root || !y_root
+        || !(ws_finite(t_after) || t_after == -HUGE_VAL))
         return WHEELSET_EINVAL;
     tp = state[H_TPREV];
     tc = state[H_T];
@@ -2702,45 +3101,21 @@ int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *
         return WHEELSET_OK;
     }
     dir = tc > tp ? 1.0 : -1.0;
-    ta = dir * (t_after - tp) < 0.0 ? tp : t_after;
+    ta = t_after == -HUGE_VAL || dir * (t_after - tp) < 0.0 ? tp : t_after;
     if (dir * (ta - tc) >= 0.0) {
         *found = 0;
         return WHEELSET_OK;
     }
     rc = event_g(m, state, n, g, user, ta, &ga);
+    if (rc == WHEELSET_OK)
+        rc = event_search(m, state, n, g, user, direction, ta, &ga, &fnd, &root);
     if (rc != WHEELSET_OK)
         return rc;
-    sa = sgn(ga);
-    for (j = 1; j <= EVENT_SAMPLES; j++) {
-        double tb = j == EVENT_SAMPLES ? tc
-                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
-        double gb;
-        int sb;
-        if (dir * (tb - ta) <= 0.0)
-            continue;
-        rc = event_g(m, state, n, g, user, tb, &gb);
-        if (rc != WHEELSET_OK)
-            return rc;
-        sb = sgn(gb);
-        if (sa != 0 && sb != sa) {
-            int crossing = sa < 0 ? 1 : -1;
-            if (direction == 0 || (direction > 0) == (crossing > 0)) {
-                double *scr = ws_ode_vec(state, n, m->v_scr);
-                rc = event_refine(m, state, n, g, user, ta, ga, tb, gb, &root);
-                if (rc != WHEELSET_OK)
-                    return rc;
-                dense_eval(m, state, n, root, scr);
-                copy(y_root, scr, n);
-                *t_root = root;
-                *found = 1;
-                return WHEELSET_OK;
-            }
-        }
-        ta = tb;
-        ga = gb;
-        sa = sb;
+    if (fnd) {
+        copy(y_root, ws_ode_cvec(state, n, m->v_scr), n);
+        *t_root = root;
     }
-    *found = 0;
+    *found = fnd;
     return WHEELSET_OK;
 }
 #undef COUNT_MAX
@@ -3165,6 +3540,347 @@ static inline ws_dd ws_dd_x_minus_atan(ws_dd x)
 
 #endif
 /* ---------------------------------------- end of src/ddouble.h */
+/* ---------------------------------------- src/dual.h */
+/*
+ * dual.h - forward-mode differentiation: a value and its four partial
+ * derivatives with respect to (A, h, k, l), for the sensitivities of the
+ * period (period.c, wheelset_period_sens).  Internal, never installed;
+ * static inline, no state.
+ *
+ * Method: every operation applies the chain rule to the partials next to the
+ * value (dual numbers); the value part is rounded as the plain operation.
+ * The few special functions whose derivative cancels for small arguments
+ * (sin y - y cos y, (q - atan q)/q^3, log1p(z)/z) are series there.
+ */
+#ifndef WHEELSET_DUAL_H
+#define WHEELSET_DUAL_H
+
+
+#define WS_NP 4 /* partials: A, h, k, l */
+
+typedef struct ws_dual {
+    double v, d[WS_NP];
+} ws_dual;
+
+/* A constant. */
+static inline ws_dual ws_du_c(double v)
+{
+    ws_dual r;
+    int i;
+    r.v = v;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = 0.0;
+    return r;
+}
+
+/* v with the partials d0 (A), d1 (h), d2 (k), d3 (l). */
+static inline ws_dual ws_du_make(double v, double d0, double d1, double d2, double d3)
+{
+    ws_dual r;
+    r.v = v;
+    r.d[0] = d0;
+    r.d[1] = d1;
+    r.d[2] = d2;
+    r.d[3] = d3;
+    return r;
+}
+
+/* f(a) given f = f(a.v) and f' = f'(a.v). */
+static inline ws_dual ws_du_chain(ws_dual a, double f, double fp)
+{
+    ws_dual r;
+    int i;
+    r.v = f;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = fp * a.d[i];
+    return r;
+}
+
+static inline ws_dual ws_du_add(ws_dual a, ws_dual b)
+{
+    ws_dual r;
+    int i;
+    r.v = a.v + b.v;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = a.d[i] + b.d[i];
+    return r;
+}
+
+static inline ws_dual ws_du_sub(ws_dual a, ws_dual b)
+{
+    ws_dual r;
+    int i;
+    r.v = a.v - b.v;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = a.d[i] - b.d[i];
+    return r;
+}
+
+static inline ws_dual ws_du_neg(ws_dual a)
+{
+    ws_dual r;
+    int i;
+    r.v = -a.v;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = -a.d[i];
+    return r;
+}
+
+/* a + c, c a constant. */
+static inline ws_dual ws_du_addc(ws_dual a, double c)
+{
+    a.v += c;
+    return a;
+}
+
+/* c - a, c a constant. */
+static inline ws_dual ws_du_csub(double c, ws_dual a)
+{
+    ws_dual r = ws_du_neg(a);
+    r.v = c - a.v;
+    return r;
+}
+
+static inline ws_dual ws_du_mul(ws_dual a, ws_dual b)
+{
+    ws_dual r;
+    int i;
+    r.v = a.v * b.v;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = a.d[i] * b.v + a.v * b.d[i];
+    return r;
+}
+
+/* a c, c a constant. */
+static inline ws_dual ws_du_scale(ws_dual a, double c)
+{
+    ws_dual r;
+    int i;
+    r.v = a.v * c;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = a.d[i] * c;
+    return r;
+}
+
+static inline ws_dual ws_du_div(ws_dual a, ws_dual b)
+{
+    ws_dual r;
+    double ib = 1.0 / b.v, q = a.v * ib;
+    int i;
+    r.v = q;
+    for (i = 0; i < WS_NP; i++)
+        r.d[i] = (a.d[i] - q * b.d[i]) * ib;
+    return r;
+}
+
+static inline ws_dual ws_du_sqrt(ws_dual a)
+{
+    double s = sqrt(a.v);
+    return ws_du_chain(a, s, 0.5 / s);
+}
+
+/* (sin y - y cos y)/y^2 = y/3 - y^3/30 + ..., without cancellation: for
+ * |y| < 1 the series y sum_n (-1)^(n+1) 2n y^(2n-2)/(2n+1)! (10 terms: the
+ * next is below 1e-20 relative), else from sy = sin y, cy = cos y. */
+static inline double ws_smxc_y2(double y, double sy, double cy)
+{
+    static const double c[10] = { 2.0 / 6.0, -4.0 / 120.0, 6.0 / 5040.0, -8.0 / 362880.0,
+                                  10.0 / 39916800.0, -12.0 / 6227020800.0,
+                                  14.0 / 1307674368000.0, -16.0 / 355687428096000.0,
+                                  18.0 / 121645100408832000.0, -20.0 / 51090942171709440000.0 };
+    double y2, s;
+    int n;
+    if (!(fabs(y) < 1.0))
+        return (sy - y * cy) / (y * y);
+    y2 = y * y;
+    s = c[9];
+    for (n = 8; n >= 0; n--)
+        s = c[n] + y2 * s;
+    return y * s;
+}
+
+/* a/sin a, 0 < a < pi/2, given sin a and cos a: derivative
+ * (sin a - a cos a)/sin^2 a = (a/sin a)^2 (sin a - a cos a)/a^2. */
+static inline ws_dual ws_du_x_over_sin(ws_dual a, double sa, double ca)
+{
+    double r = a.v / sa;
+    return ws_du_chain(a, r, r * r * ws_smxc_y2(a.v, sa, ca));
+}
+
+/* phi(q) = (q - atan q)/q^3 = sum_n (-1)^n q^(2n)/(2n + 3) and its
+ * derivative (series for |q| < 1/4, 14 terms: below 1e-17 relative). */
+static inline void ws_phi_fd(double x, double *f, double *fp)
+{
+    static const double c[14] = { 1.0 / 3.0,   -1.0 / 5.0,  1.0 / 7.0,   -1.0 / 9.0,  1.0 / 11.0,
+                                  -1.0 / 13.0, 1.0 / 15.0,  -1.0 / 17.0, 1.0 / 19.0,  -1.0 / 21.0,
+                                  1.0 / 23.0,  -1.0 / 25.0, 1.0 / 27.0,  -1.0 / 29.0 };
+    if (fabs(x) < 0.25) {
+        double x2 = x * x, g = c[13], gp = 26.0 * c[13];
+        int n;
+        for (n = 12; n >= 1; n--) {
+            g = c[n] + x2 * g;
+            gp = 2.0 * (double)n * c[n] + x2 * gp;
+        }
+        *f = c[0] + x2 * g;
+        *fp = gp * x;
+    } else {
+        *f = (x - atan(x)) / (x * x * x);
+        *fp = 1.0 / (x * (1.0 + x * x)) - 3.0 * *f / x;
+    }
+}
+
+/* ell(z) = log1p(z)/z = sum_n (-1)^n z^n/(n + 1) and its derivative
+ * (series for |z| < 0.1, 17 terms: below 1e-17), z > -1. */
+static inline void ws_ell_fd(double x, double *f, double *fp)
+{
+    static const double c[17] = { 1.0,        -1.0 / 2.0,  1.0 / 3.0,  -1.0 / 4.0,  1.0 / 5.0,
+                                  -1.0 / 6.0,  1.0 / 7.0,  -1.0 / 8.0, 1.0 / 9.0,   -1.0 / 10.0,
+                                  1.0 / 11.0, -1.0 / 12.0, 1.0 / 13.0, -1.0 / 14.0, 1.0 / 15.0,
+                                  -1.0 / 16.0, 1.0 / 17.0 };
+    if (fabs(x) < 0.1) {
+        double g = c[16], gp = 16.0 * c[16];
+        int n;
+        for (n = 15; n >= 1; n--) {
+            g = c[n] + x * g;
+            gp = (double)n * c[n] + x * gp;
+        }
+        *f = c[0] + x * g;
+        *fp = gp;
+    } else {
+        *f = log1p(x) / x;
+        *fp = (1.0 / (1.0 + x) - *f) / x;
+    }
+}
+
+/*
+ * ws_dual2: a value and its partials with respect to A and h only, for the
+ * parts of the orbit that do not depend on k and l (the geometry of psi,
+ * P, W, the integral form's nodes): half the work of a ws_dual.  ws_du_of2
+ * promotes one to a ws_dual (k and l partials 0).
+ */
+typedef struct ws_dual2 {
+    double v, a, h;
+} ws_dual2;
+
+static inline ws_dual2 ws_d2_make(double v, double a, double h)
+{
+    ws_dual2 r;
+    r.v = v;
+    r.a = a;
+    r.h = h;
+    return r;
+}
+
+static inline ws_dual ws_du_of2(ws_dual2 x)
+{
+    return ws_du_make(x.v, x.a, x.h, 0.0, 0.0);
+}
+
+static inline ws_dual2 ws_d2_chain(ws_dual2 x, double f, double fp)
+{
+    return ws_d2_make(f, fp * x.a, fp * x.h);
+}
+
+static inline ws_dual2 ws_d2_add(ws_dual2 x, ws_dual2 y)
+{
+    return ws_d2_make(x.v + y.v, x.a + y.a, x.h + y.h);
+}
+
+static inline ws_dual2 ws_d2_sub(ws_dual2 x, ws_dual2 y)
+{
+    return ws_d2_make(x.v - y.v, x.a - y.a, x.h - y.h);
+}
+
+static inline ws_dual2 ws_d2_addc(ws_dual2 x, double c)
+{
+    x.v += c;
+    return x;
+}
+
+static inline ws_dual2 ws_d2_mul(ws_dual2 x, ws_dual2 y)
+{
+    return ws_d2_make(x.v * y.v, x.a * y.v + x.v * y.a, x.h * y.v + x.v * y.h);
+}
+
+static inline ws_dual2 ws_d2_scale(ws_dual2 x, double c)
+{
+    return ws_d2_make(x.v * c, x.a * c, x.h * c);
+}
+
+static inline ws_dual2 ws_d2_div(ws_dual2 x, ws_dual2 y)
+{
+    double ib = 1.0 / y.v, q = x.v * ib;
+    return ws_d2_make(q, (x.a - q * y.a) * ib, (x.h - q * y.h) * ib);
+}
+
+static inline ws_dual2 ws_d2_neg(ws_dual2 x)
+{
+    return ws_d2_make(-x.v, -x.a, -x.h);
+}
+
+static inline ws_dual2 ws_d2_sqrt(ws_dual2 x)
+{
+    double r = sqrt(x.v);
+    return ws_d2_chain(x, r, 0.5 / r);
+}
+
+static inline ws_dual2 ws_d2_expm1(ws_dual2 x)
+{
+    double e = expm1(x.v);
+    return ws_d2_chain(x, e, 1.0 + e);
+}
+
+static inline ws_dual2 ws_d2_phi(ws_dual2 q)
+{
+    double f, fp;
+    ws_phi_fd(q.v, &f, &fp);
+    return ws_d2_chain(q, f, fp);
+}
+
+static inline ws_dual2 ws_d2_log1p_over(ws_dual2 z)
+{
+    double f, fp;
+    ws_ell_fd(z.v, &f, &fp);
+    return ws_d2_chain(z, f, fp);
+}
+
+/* sin(c a)/a for a constant c >= 0 and a > 0 (a ws_dual2), given
+ * sy = sin(c a) and cy = cos(c a): c sinc(c a), whose derivative
+ * -c^2 (sin y - y cos y)/y^2 (y = c a) is formed without cancellation. */
+static inline ws_dual2 ws_d2_sin_over(ws_dual2 a, double c, double sy, double cy)
+{
+    if (c == 0.0)
+        return ws_d2_make(0.0, 0.0, 0.0);
+    return ws_d2_chain(a, sy / a.v, -c * c * ws_smxc_y2(c * a.v, sy, cy));
+}
+
+/* a ws_dual times a ws_dual2 */
+static inline ws_dual ws_du_mul2(ws_dual x, ws_dual2 y)
+{
+    ws_dual r;
+    r.v = x.v * y.v;
+    r.d[0] = x.d[0] * y.v + x.v * y.a;
+    r.d[1] = x.d[1] * y.v + x.v * y.h;
+    r.d[2] = x.d[2] * y.v;
+    r.d[3] = x.d[3] * y.v;
+    return r;
+}
+
+/* a ws_dual over a ws_dual2 */
+static inline ws_dual ws_du_div2(ws_dual x, ws_dual2 y)
+{
+    ws_dual r;
+    double ib = 1.0 / y.v, q = x.v * ib;
+    r.v = q;
+    r.d[0] = (x.d[0] - q * y.a) * ib;
+    r.d[1] = (x.d[1] - q * y.h) * ib;
+    r.d[2] = x.d[2] * ib;
+    r.d[3] = x.d[3] * ib;
+    return r;
+}
+
+#endif
+/* ---------------------------------------- end of src/dual.h */
 
 #define WS_PI 3.14159265358979323846
 
@@ -3204,6 +3920,14 @@ static inline ws_dd ws_dd_x_minus_atan(ws_dd x)
 #define WS_GK_START 4
 #define WS_GK_PANELS 32
 #define WS_GK_TOL 1e-9
+/* The partials' sums of wheelset_period_sens (after the period's own have
+ * settled): the same criteria, relative to the largest partial. */
+#ifndef WS_SENS_QUAD_TOL
+#define WS_SENS_QUAD_TOL 1e-9
+#endif
+#ifndef WS_SENS_GK_TOL
+#define WS_SENS_GK_TOL 1e-9
+#endif
 /* The closed form of 1 - cos theta on the orbit is used while the sum of
  * the magnitudes of its bracket's terms is at most this many times the
  * bracket (its rounding error, in ulp); beyond, the integral form. */
@@ -3323,6 +4047,7 @@ typedef struct ws_orbit {
     double logPA, logh;   /* log P(A), log h (ws_orbit_F_quad) */
     int apex;             /* 0 when l = 0: the apex curve is the separatrix */
     struct ws_orbit_dd *dd; /* the turning point in double-double, on demand */
+    const struct ws_orbit_s *sens; /* non-NULL: the quadrature also sums partials */
 } ws_orbit;
 
 /* The orbit's turning-point values in double-double (ws_margins_dd),
@@ -3383,6 +4108,7 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
     double ahs;
     dd->ready = 0;
     o->dd = dd;
+    o->sens = NULL;
     if (!(A > 0.0) || !(A < WS_PI_2))
         return WHEELSET_EDOMAIN;
     o->h = m->h;
@@ -3715,6 +4441,301 @@ static int ws_orbit_node(const ws_orbit *o, double eps, double *f, double *margi
     return ws_orbit_node3(o, cos(eps), sin(eps), sh * sh, f, margin);
 }
 
+/* ------------------------------------------------------------------------
+ * Sensitivities (wheelset_period_sens): the integrand of the period in dual
+ * arithmetic (dual.h), partials with respect to (A, h, k, l), at the nodes
+ * the quadrature of the period chooses.  The same formulas as
+ * ws_orbit_point, with the orbit's powers of A taken out where a derivative
+ * would cancel: sigma = A^2 sigma-hat, sigma-hat = 2 (sin(A x/A)/A) cos x
+ * (sin(A (1 + cos eps))/A) with x/A = sin^2(eps/2), 1 - cos theta = A^2 F-hat
+ * and sin theta = A sqrt(F-hat (2 - F)), so that the integrand A cos psi
+ * D/(sin theta W) is cos psi D/(sqrt(F-hat (2 - F)) W) (in the plain form
+ * d/dA of A/sin theta is a difference of two terms ~1/A that agree to
+ * O(A^2)); q - atan q = A^6 q-hat^3 phi(q), log1p(z) = A^2 z-hat ell(z).
+ * The turning-point values come from the primal ws_orbit (computed there
+ * without cancellation, in double-double where needed), their partials
+ * from closed forms: d P(A)^2 = -2 sin A cos A (1 + h^2) dA - 2 h sin^2 A dh,
+ * d n(cos A) = sin A ((1 - 2k) + 2k (1 - cos A)) dA + cos^2 A dk + dl.
+ * ------------------------------------------------------------------------ */
+
+/* The orbit's parameters and turning point as duals. */
+typedef struct ws_orbit_s {
+    ws_dual A, A2, h, h2, B, invB, k, l, kl, oml, omk2;
+    ws_dual cA, sA, uA, P2A, PA, WA, nA;
+    /* the same, where they depend on A and h only */
+    ws_dual2 A_2, A2_2, h_2, h2_2, B_2, invB_2, cA_2, sA_2, uA_2, P2A_2, PA_2, WA_2;
+} ws_orbit_s;
+
+static void ws_orbit_s_setup(const ws_orbit *o, ws_orbit_s *s)
+{
+    s->A = ws_du_make(o->A, 1.0, 0.0, 0.0, 0.0);
+    s->A2 = ws_du_mul(s->A, s->A);
+    s->h = ws_du_make(o->h, 0.0, 1.0, 0.0, 0.0);
+    s->h2 = ws_du_mul(s->h, s->h);
+    s->B = ws_du_addc(s->h2, 1.0);
+    s->invB = ws_du_div(ws_du_c(1.0), s->B);
+    s->k = ws_du_make(o->k, 0.0, 0.0, 1.0, 0.0);
+    s->l = ws_du_make(o->l, 0.0, 0.0, 0.0, 1.0);
+    s->kl = ws_du_make(o->kl, 0.0, 0.0, 1.0, 1.0);
+    s->oml = ws_du_make(1.0 - o->l, 0.0, 0.0, 0.0, -1.0);
+    s->omk2 = ws_du_make(1.0 - 2.0 * o->k, 0.0, 0.0, -2.0, 0.0);
+    s->cA = ws_du_make(o->cA, -o->sA, 0.0, 0.0, 0.0);
+    s->sA = ws_du_make(o->sA, o->cA, 0.0, 0.0, 0.0);
+    s->uA = ws_du_make(o->uA, o->sA, 0.0, 0.0, 0.0);
+    s->P2A = ws_du_make(o->P2A, -2.0 * o->sA * o->cA * o->B, -2.0 * o->h * o->sA * o->sA, 0.0,
+                        0.0);
+    s->PA = ws_du_sqrt(s->P2A);
+    s->WA = ws_du_div(s->PA, s->cA);
+    s->nA = ws_du_make(o->nA, o->sA * ((1.0 - 2.0 * o->k) + 2.0 * o->k * o->uA), 0.0,
+                       o->cA * o->cA, 1.0);
+    s->A_2 = ws_d2_make(o->A, 1.0, 0.0);
+    s->A2_2 = ws_d2_mul(s->A_2, s->A_2);
+    s->h_2 = ws_d2_make(o->h, 0.0, 1.0);
+    s->h2_2 = ws_d2_mul(s->h_2, s->h_2);
+    s->B_2 = ws_d2_addc(s->h2_2, 1.0);
+    s->invB_2 = ws_d2_div(ws_d2_make(1.0, 0.0, 0.0), s->B_2);
+    s->cA_2 = ws_d2_make(o->cA, -o->sA, 0.0);
+    s->sA_2 = ws_d2_make(o->sA, o->cA, 0.0);
+    s->uA_2 = ws_d2_make(o->uA, o->sA, 0.0);
+    s->P2A_2 = ws_d2_make(s->P2A.v, s->P2A.d[0], s->P2A.d[1]);
+    s->PA_2 = ws_d2_sqrt(s->P2A_2);
+    s->WA_2 = ws_d2_div(s->PA_2, s->cA_2);
+}
+
+/* ws_orbit_n in dual arithmetic (u = 1 - c, cc = c - cos A). */
+WS_ALWAYS_INLINE ws_dual ws_orbit_n_s(const ws_orbit_s *s, ws_dual u, ws_dual cc)
+{
+    ws_dual c = ws_du_csub(1.0, u);
+    ws_dual w = ws_du_addc(ws_du_mul(s->k, ws_du_add(c, s->cA)), -1.0);
+    if (w.v >= 0.0)
+        return ws_du_add(s->nA, ws_du_mul(cc, w));
+    if (u.v <= 0.5)
+        return ws_du_add(s->kl, ws_du_mul(u, ws_du_add(s->omk2, ws_du_mul(s->k, u))));
+    return ws_du_add(ws_du_mul(ws_du_addc(ws_du_mul(s->k, c), -1.0), c), s->l);
+}
+
+/* ws_gc2 in dual arithmetic. */
+WS_ALWAYS_INLINE ws_dual ws_gc2_s(const ws_orbit_s *s, ws_dual u, ws_dual c, ws_dual F)
+{
+    if (u.v <= 0.5)
+        return ws_du_sub(ws_du_sub(s->oml, u), ws_du_mul(c, F));
+    return ws_du_sub(ws_du_mul(c, ws_du_csub(1.0, F)), s->l);
+}
+
+/* F-hat = (1 - cos theta)/A^2 by the integral form (ws_orbit_F_quad, the
+ * same panels and Gauss-Legendre rule, every node in dual arithmetic: the
+ * nodes' geometry depends on A and h only, n(c) on all four);
+ * sig_h = sigma-hat, Sp = P + P(A). */
+static ws_dual ws_orbit_F_quad_s(const ws_orbit *o, const ws_orbit_s *s, ws_dual2 W, ws_dual2 cp,
+                                 ws_dual2 up, ws_dual2 sig_h, ws_dual2 Sp)
+{
+    ws_dual2 zh = ws_d2_div(ws_d2_mul(s->B_2, sig_h), ws_d2_mul(Sp, s->PA_2)); /* dPp/(A^2 P(A)) */
+    ws_dual2 z = ws_d2_mul(s->A2_2, zh);
+    ws_dual2 Lh = ws_d2_mul(zh, ws_d2_log1p_over(z)); /* L/A^2 */
+    ws_dual2 L = ws_d2_mul(s->A2_2, Lh), pw, Pp, g[16], gm[16], E[64], M[64];
+    ws_dual sum = ws_du_c(0.0);
+    int m, j, i, npt;
+    const double *x, *wt;
+    Pp = ws_d2_add(s->PA_2, ws_d2_mul(s->PA_2, z));
+    if (L.v <= 0.01) {
+        m = 1;
+        npt = 2;
+        x = ws_x4;
+        wt = ws_w4;
+    } else {
+        double lo = o->logPA, hi = o->logPA + L.v, dre = 0.0, dist;
+        if (o->logh > hi)
+            dre = o->logh - hi;
+        else if (o->logh < lo)
+            dre = lo - o->logh;
+        dist = sqrt(dre * dre + 0.25 * WS_PI * WS_PI);
+        if (L.v <= 1.2 * dist) {
+            m = 1;
+            npt = 8;
+            x = ws_x16;
+            wt = ws_w16;
+        } else {
+            m = (int)ceil(L.v / (0.4 * dist));
+            if (m > 64)
+                m = 64;
+            npt = 4;
+            x = ws_x8;
+            wt = ws_w8;
+        }
+    }
+    pw = ws_d2_scale(L, 1.0 / (double)m);
+    for (i = 0; i < 2 * npt; i++) {
+        double xi = i < npt ? -x[i] : x[i - npt];
+        g[i] = ws_d2_expm1(ws_d2_scale(pw, 0.5 * (1.0 + xi)));
+    }
+    for (i = 0; i < 2 * npt; i++)
+        gm[i] = g[i < npt ? i + npt : i - npt];
+    E[0] = ws_d2_make(1.0, 0.0, 0.0);
+    M[0] = ws_d2_make(0.0, 0.0, 0.0);
+    if (m > 1) {
+        ws_dual2 step = ws_d2_expm1(pw);
+        for (j = 1; j < m; j++) {
+            M[j] = ws_d2_add(M[j - 1], ws_d2_mul(E[j - 1], step));
+            E[j] = ws_d2_addc(M[j], 1.0);
+        }
+    }
+    for (j = 0; j < m; j++) {
+        for (i = 0; i < 2 * npt; i++) {
+            ws_dual2 dA = ws_d2_mul(s->PA_2, ws_d2_add(M[j], ws_d2_mul(E[j], g[i])));
+            ws_dual2 P = ws_d2_add(s->PA_2, dA);
+            ws_dual2 dp = ws_d2_mul(P, ws_d2_add(M[m - 1 - j], ws_d2_mul(E[m - 1 - j], gm[i])));
+            /* the primal's quotients with r = 1/(d1 d2 d3) written as the
+             * single divisions they stand for */
+            ws_dual2 Q = ws_d2_add(ws_d2_mul(P, P), s->h2_2);
+            ws_dual2 c = ws_d2_sqrt(ws_d2_mul(Q, s->invB_2));
+            ws_dual2 d1 = ws_d2_add(c, s->cA_2), d2 = ws_d2_add(cp, c), d3 = ws_d2_mul(Q, P);
+            ws_dual2 cc = ws_d2_div(ws_d2_mul(ws_d2_mul(dA, ws_d2_add(P, s->PA_2)), s->invB_2), d1);
+            ws_dual2 u = ws_d2_add(up, ws_d2_div(ws_d2_mul(ws_d2_mul(dp, ws_d2_add(Pp, P)), s->invB_2),
+                                                 d2));
+            ws_dual t = ws_du_div2(ws_orbit_n_s(s, ws_du_of2(u), ws_du_of2(cc)), d3);
+            sum = ws_du_add(sum, ws_du_scale(t, wt[i < npt ? i : i - npt]));
+        }
+    }
+    return ws_du_mul2(sum, ws_d2_mul(ws_d2_mul(W, s->h2_2), ws_d2_scale(Lh, 0.5 / (double)m)));
+}
+
+/* The partials of the period integrand f at the node ce = cos eps, se =
+ * sin eps, sh2 = sin^2(eps/2) (psi = A ce); WHEELSET_OK, or EDOMAIN where
+ * the dual values leave the orbit's domain (the primal decides the domain:
+ * not seen). */
+static int ws_node_s(const ws_orbit *o, const ws_orbit_s *s, double ce, double se, double sh2,
+                     double df[WS_NP])
+{
+    ws_dual2 psi = ws_d2_scale(s->A_2, ce), x = ws_d2_scale(s->A_2, sh2), cp, sp, up, sx, cx, sig_h;
+    ws_dual2 sig, P2, P, W, Sp, PP, Sw, a2, bma2, amc2;
+    ws_dual cpd, a, bma, amc, beta, Fh, F, n, s2h, sth, kGc2, Gc2, D, g;
+    double sv, cv;
+    int i;
+    sv = sin(psi.v);
+    cv = cos(psi.v);
+    sp = ws_d2_chain(psi, sv, cv);
+    cp = ws_d2_chain(psi, cv, -sv);
+    up = ws_d2_div(ws_d2_mul(sp, sp), ws_d2_addc(cp, 1.0));
+    sv = sin(x.v);
+    cv = cos(x.v);
+    sx = ws_d2_chain(x, sv, cv);
+    cx = ws_d2_chain(x, cv, -sv);
+    /* sin(A (1 + ce)) = sin(A + psi) = sin A cos psi + cos A sin psi */
+    sig_h = ws_d2_scale(ws_d2_mul(ws_d2_mul(ws_d2_sin_over(s->A_2, sh2, sx.v, cx.v), cx),
+                                  ws_d2_sin_over(s->A_2, 1.0 + ce, s->sA.v * cp.v + s->cA.v * sp.v,
+                                                 s->cA.v * cp.v - s->sA.v * sp.v)),
+                        2.0);
+    sig = ws_d2_mul(s->A2_2, sig_h);
+    P2 = ws_d2_add(s->P2A_2, ws_d2_mul(s->B_2, sig));
+    if (!(P2.v > 0.0) || !(cp.v > 0.0))
+        return WHEELSET_EDOMAIN;
+    P = ws_d2_sqrt(P2);
+    W = ws_d2_div(P, cp);
+    Sp = ws_d2_add(P, s->PA_2);
+    PP = ws_d2_mul(P, s->PA_2);
+    Sw = ws_d2_add(W, s->WA_2);
+    a2 = ws_d2_div(W, ws_d2_mul(Sp, PP));
+    bma2 = ws_d2_div(ws_d2_mul(W, ws_d2_div(ws_d2_mul(s->B_2, ws_d2_add(ws_d2_mul(ws_d2_mul(sp, sp), s->P2A_2),
+                                                                        ws_d2_mul(s->sA_2, s->sA_2))),
+                                            ws_d2_addc(PP, 1.0))),
+                     ws_d2_mul(ws_d2_mul(Sp, PP), ws_d2_add(s->h2_2, PP)));
+    amc2 = ws_d2_neg(ws_d2_div(
+        ws_d2_add(ws_d2_mul(ws_d2_mul(cp, W), s->uA_2), ws_d2_mul(ws_d2_mul(s->cA_2, s->WA_2), up)),
+        ws_d2_mul(ws_d2_mul(ws_d2_mul(ws_d2_mul(cp, cp), ws_d2_mul(s->cA_2, s->cA_2)), s->WA_2),
+                  ws_d2_mul(Sp, Sw))));
+    a = ws_du_mul2(s->kl, a2);
+    bma = ws_du_mul2(s->l, bma2);
+    amc = ws_du_of2(amc2);
+    beta = ws_du_add(ws_du_add(a, bma), amc);
+    if (a.v + bma.v - amc.v <= WS_BETA_COND * beta.v) {
+        ws_dual2 qh = ws_d2_div(ws_d2_mul(s->h_2, ws_d2_div(ws_d2_mul(s->B_2, sig_h), Sp)),
+                                ws_d2_add(s->h2_2, PP));
+        ws_dual2 q = ws_d2_mul(s->A2_2, qh);
+        ws_dual2 t = ws_d2_mul(ws_d2_mul(ws_d2_mul(s->A2_2, s->A2_2), ws_d2_mul(ws_d2_mul(qh, qh), qh)),
+                               ws_d2_phi(q));
+        Fh = ws_du_add(ws_du_mul2(beta, ws_d2_mul(sig_h, s->h2_2)),
+                       ws_du_mul2(s->l, ws_d2_mul(ws_d2_div(W, s->h_2), t)));
+    } else {
+        Fh = ws_orbit_F_quad_s(o, s, W, cp, up, sig_h, Sp);
+    }
+    cpd = ws_du_of2(cp);
+    {
+        /* sin(A - x) = sin A cos x - cos A sin x (x <= A/2: no cancellation) */
+        ws_dual2 dc = ws_d2_scale(ws_d2_mul(ws_d2_sub(ws_d2_mul(s->sA_2, cx), ws_d2_mul(s->cA_2, sx)), sx),
+                                  2.0);
+        n = ws_orbit_n_s(s, ws_du_of2(up), ws_du_of2(dc));
+    }
+    F = ws_du_mul2(Fh, s->A2_2);
+    if (!(F.v > 0.0) || !(F.v < 1.0))
+        return WHEELSET_EDOMAIN;
+    s2h = ws_du_mul(Fh, ws_du_csub(2.0, F));
+    sth = ws_du_sqrt(s2h);
+    kGc2 = ws_du_add(n, ws_du_mul2(F, cp));
+    Gc2 = ws_gc2_s(s, ws_du_of2(up), cpd, F);
+    {
+        ws_dual2 cp2 = ws_d2_mul(cp, cp);
+        D = ws_du_add(ws_du_mul2(ws_du_mul(Gc2, kGc2), ws_d2_div(s->h2_2, ws_d2_mul(cp2, cp2))),
+                      ws_du_mul2(s2h, ws_d2_mul(s->A2_2, ws_d2_mul(W, W))));
+    }
+    g = ws_du_div2(ws_du_mul2(D, cp), W);
+    g = ws_du_div(g, sth);
+    for (i = 0; i < WS_NP; i++)
+        df[i] = g.d[i] * se;
+    return WHEELSET_OK;
+}
+
+/* The partials of the integrand's limit at eps = 0,
+ * f(0) = h cos A G(A) sqrt(n(cos A) A/sin A) (ws_orbit_physical). */
+static void ws_f0_s(const ws_orbit_s *s, double df[WS_NP])
+{
+    ws_dual GA = ws_du_div(s->uA.v <= 0.5 ? ws_du_sub(s->oml, s->uA) : ws_du_sub(s->cA, s->l),
+                           ws_du_mul(s->cA, s->cA));
+    ws_dual f = ws_du_mul(ws_du_mul(ws_du_mul(s->h, s->cA), GA),
+                          ws_du_sqrt(ws_du_mul(s->nA, ws_du_x_over_sin(s->A, s->sA.v, s->cA.v))));
+    int i;
+    for (i = 0; i < WS_NP; i++)
+        df[i] = f.d[i];
+}
+
+/* Number of sums the quadrature keeps: the period alone, or the period and
+ * its four partials. */
+#define WS_NV (1 + WS_NP)
+
+/* The period integrand at a node (ws_orbit_node3) and, when o->sens is set,
+ * its partials in f[1..4]. */
+static int ws_node_v(const ws_orbit *o, double ce, double se, double sh2, double f[WS_NV])
+{
+    int rc = ws_orbit_node3(o, ce, se, sh2, &f[0], NULL);
+    if (rc != WHEELSET_OK || !o->sens)
+        return rc;
+    return ws_node_s(o, o->sens, ce, se, sh2, &f[1]);
+}
+
+/* ws_node_v at any eps in [0, pi/2] (the trigonometry of ws_orbit_node). */
+static int ws_node_v_eps(const ws_orbit *o, double eps, double f[WS_NV])
+{
+    double sh = sin(0.5 * eps);
+    return ws_node_v(o, cos(eps), sin(eps), sh * sh, f);
+}
+
+/* The partials' sums have settled when every error estimate err[1..4]
+ * (difference of successive sums, or |Kronrod - Gauss|) is at most tol of
+ * the largest |val[1..4]| (geometric convergence, as for the period). */
+static int ws_sens_small(const double val[WS_NV], const double err[WS_NV], double tol)
+{
+    double big = 0.0, e = 0.0;
+    int i;
+    for (i = 1; i < WS_NV; i++) {
+        if (!ws_finite(val[i]) || !ws_finite(err[i]))
+            return 0;
+        if (fabs(val[i]) > big)
+            big = fabs(val[i]);
+        if (err[i] > e)
+            e = err[i];
+    }
+    return e <= tol * big;
+}
+
 /* The orbit's margin at eps, for the minimiser: EDOMAIN propagates. */
 static int ws_margin_at(const ws_orbit *o, double eps, double *m)
 {
@@ -3881,6 +4902,8 @@ static int ws_refine_margin(const ws_orbit *o, const double marg[WS_NSAMPLE + 1]
  * at all 9. */
 typedef struct ws_samples {
     double f0, ftop, f[WS_NSAMPLE - 1];
+    /* their partials (wheelset_period_sens only: ws_samples_s) */
+    double d0[WS_NP], dtop[WS_NP], df[WS_NSAMPLE - 1][WS_NP];
 } ws_samples;
 
 /*
@@ -3938,31 +4961,40 @@ static int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_
 }
 
 /* One Gauss-Kronrod 7-15 panel [a, b] of the integrand in the variable t:
- * eps = lam sinh t (lam > 0) or eps = t (lam = 0); *res = the Kronrod sum,
- * *err = |Kronrod - Gauss|. */
-static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double *res, double *err)
+ * eps = lam sinh t (lam > 0) or eps = t (lam = 0); res[0] = the Kronrod sum,
+ * err[0] = |Kronrod - Gauss|; with o->sens the same for the partials in
+ * res[1..4], err[1..4] (lam held fixed: for any fixed lam the transformed
+ * integral is the period, so its partials are those of the integrand). */
+static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double res[WS_NV],
+                   double err[WS_NV])
 {
-    double c = 0.5 * (a + b), hw = 0.5 * (b - a), rk = 0.0, rg = 0.0;
-    int j, s, rc;
+    double c = 0.5 * (a + b), hw = 0.5 * (b - a), rk[WS_NV], rg[WS_NV];
+    int j, s, rc, v, nv = o->sens ? WS_NV : 1;
+    for (v = 0; v < nv; v++)
+        rk[v] = rg[v] = 0.0;
     for (j = 0; j < 8; j++) {
         for (s = (j == 7 ? 1 : 0); s < 2; s++) {
             double t = j == 7 ? c : (s == 0 ? c - hw * ws_xgk[j] : c + hw * ws_xgk[j]);
             double eps = lam > 0.0 ? lam * sinh(t) : t;
             double jac = lam > 0.0 ? lam * cosh(t) : 1.0;
-            double f;
-            rc = ws_orbit_node(o, eps, &f, NULL);
+            double f[WS_NV];
+            rc = ws_node_v_eps(o, eps, f);
             if (rc != WHEELSET_OK)
                 return rc;
-            f *= jac;
-            rk += ws_wgk[j] * f;
-            if (j % 2 == 1)
-                rg += ws_wg[j / 2] * f;
-            else if (j == 7)
-                rg += ws_wg[3] * f;
+            for (v = 0; v < nv; v++) {
+                f[v] *= jac;
+                rk[v] += ws_wgk[j] * f[v];
+                if (j % 2 == 1)
+                    rg[v] += ws_wg[j / 2] * f[v];
+                else if (j == 7)
+                    rg[v] += ws_wg[3] * f[v];
+            }
         }
     }
-    *res = rk * hw;
-    *err = fabs(rk - rg) * hw;
+    for (v = 0; v < nv; v++) {
+        res[v] = rk[v] * hw;
+        err[v] = fabs(rk[v] - rg[v]) * hw;
+    }
     return WHEELSET_OK;
 }
 
@@ -3974,31 +5006,55 @@ static int ws_gk15(const ws_orbit *o, double lam, double a, double b, double *re
  * with WS_GK_START equal panels and bisects the panel of largest
  * |Kronrod - Gauss| until the sum of those is below WS_GK_TOL of the result
  * (the Kronrod sum's own error is then far smaller, degree 23 against 13),
- * at most WS_GK_PANELS panels (15 nodes each): ENOCONV beyond.
+ * at most WS_GK_PANELS panels (15 nodes each): ENOCONV beyond.  With
+ * o->sens, I[1..4] are the partials' sums: after the period has settled
+ * (I[0], unchanged by what follows) the panels are bisected further until
+ * the partials' |Kronrod - Gauss| sums are below WS_GK_TOL of the largest
+ * partial (ENOCONV beyond WS_GK_PANELS).
  */
-static int ws_period_gk(const ws_orbit *o, double lam, double *I)
+static int ws_period_gk(const ws_orbit *o, double lam, double I[WS_NV])
 {
-    double pa[WS_GK_PANELS], pb[WS_GK_PANELS], pr[WS_GK_PANELS], pe[WS_GK_PANELS];
-    double top = lam > 0.0 ? asinh(0.5 * WS_PI / lam) : 0.5 * WS_PI, tot, etot;
-    int np = WS_GK_START, i, worst, rc;
+    double pa[WS_GK_PANELS], pb[WS_GK_PANELS], pr[WS_GK_PANELS][WS_NV], pe[WS_GK_PANELS][WS_NV];
+    double top = lam > 0.0 ? asinh(0.5 * WS_PI / lam) : 0.5 * WS_PI, tot[WS_NV], etot[WS_NV];
+    int np = WS_GK_START, i, worst, rc, v, nv = o->sens ? WS_NV : 1, done = 0;
     for (i = 0; i < np; i++) {
         pa[i] = top * (double)i / (double)np;
         pb[i] = i + 1 == np ? top : top * (double)(i + 1) / (double)np;
-        rc = ws_gk15(o, lam, pa[i], pb[i], &pr[i], &pe[i]);
+        rc = ws_gk15(o, lam, pa[i], pb[i], pr[i], pe[i]);
         if (rc != WHEELSET_OK)
             return rc;
     }
     for (;;) {
-        tot = 0.0;
-        etot = 0.0;
+        double ew = 0.0;
         worst = 0;
+        for (v = 0; v < nv; v++)
+            tot[v] = etot[v] = 0.0;
         for (i = 0; i < np; i++) {
-            tot += pr[i];
-            etot += pe[i];
-            if (pe[i] > pe[worst])
-                worst = i;
+            for (v = 0; v < nv; v++) {
+                tot[v] += pr[i][v];
+                etot[v] += pe[i][v];
+            }
+            if (!done) {
+                if (pe[i][0] > pe[worst][0])
+                    worst = i;
+            } else {
+                for (v = 1; v < nv; v++)
+                    if (pe[i][v] > ew) {
+                        ew = pe[i][v];
+                        worst = i;
+                    }
+            }
         }
-        if (etot <= WS_GK_TOL * tot)
+        if (!done && etot[0] <= WS_GK_TOL * tot[0]) {
+            if (!ws_finite(tot[0]) || !(tot[0] > 0.0))
+                return WHEELSET_EDOMAIN;
+            I[0] = tot[0];
+            done = 1;
+            if (nv == 1)
+                break;
+            continue; /* the partials' worst panel */
+        }
+        if (done && ws_sens_small(tot, etot, WS_SENS_GK_TOL))
             break;
         if (np == WS_GK_PANELS)
             return WHEELSET_ENOCONV;
@@ -4007,17 +5063,16 @@ static int ws_period_gk(const ws_orbit *o, double lam, double *I)
             pa[np] = mid;
             pb[np] = pb[worst];
             pb[worst] = mid;
-            rc = ws_gk15(o, lam, pa[worst], pb[worst], &pr[worst], &pe[worst]);
+            rc = ws_gk15(o, lam, pa[worst], pb[worst], pr[worst], pe[worst]);
             if (rc == WHEELSET_OK)
-                rc = ws_gk15(o, lam, pa[np], pb[np], &pr[np], &pe[np]);
+                rc = ws_gk15(o, lam, pa[np], pb[np], pr[np], pe[np]);
             if (rc != WHEELSET_OK)
                 return rc;
             np++;
         }
     }
-    if (!ws_finite(tot) || !(tot > 0.0))
-        return WHEELSET_EDOMAIN;
-    *I = tot;
+    for (v = 1; v < nv; v++)
+        I[v] = tot[v];
     return WHEELSET_OK;
 }
 
@@ -4025,61 +5080,115 @@ static int ws_period_gk(const ws_orbit *o, double lam, double *I)
  * The trapezoidal rule on [0, pi/2] for the quarter period: the 8-interval
  * sum from the predicate's samples and its 4-interval subset, then the
  * intervals halved (old nodes reused) until two sums agree to WS_QUAD_TOL;
- * WHEELSET_ENOCONV when that needs more than WS_QUAD_NMAX intervals.
+ * WHEELSET_ENOCONV when that needs more than WS_QUAD_NMAX intervals.  With
+ * o->sens the partials are summed at the same nodes (I[1..4]); once the
+ * period has settled (I[0], *settled = 1) the halving goes on until the
+ * partials' sums also agree to WS_QUAD_TOL of the largest (else ENOCONV).
  */
-static int ws_period_trapezoid(const ws_orbit *o, const ws_samples *smp, double *I)
+static int ws_period_trapezoid(const ws_orbit *o, const ws_samples *smp, double I[WS_NV],
+                               int *settled)
 {
-    double ends = 0.5 * (smp->f0 + smp->ftop), sum = 0.0, sum4 = 0.0, Mold, Mnew, f;
+    double ends[WS_NV], sum[WS_NV], sum4[WS_NV], Mold[WS_NV], Mnew[WS_NV], f[WS_NV], err[WS_NV];
     double step = 0.5 * WS_PI / (double)WS_NSAMPLE;
     long N = WS_NSAMPLE, j, t = WS_NSAMPLE - 1; /* t: next row of ws_nodes */
-    int rc;
+    int rc, v, nv = o->sens ? WS_NV : 1, done = 0;
+    ends[0] = 0.5 * (smp->f0 + smp->ftop);
+    for (v = 1; v < nv; v++)
+        ends[v] = 0.5 * (smp->d0[v - 1] + smp->dtop[v - 1]);
+    for (v = 0; v < nv; v++)
+        sum[v] = sum4[v] = 0.0;
     for (j = 1; j < N; j++) {
-        sum += smp->f[j - 1];
-        if (j % 2 == 0)
-            sum4 += smp->f[j - 1];
+        for (v = 0; v < nv; v++) {
+            double fj = v == 0 ? smp->f[j - 1] : smp->df[j - 1][v - 1];
+            sum[v] += fj;
+            if (j % 2 == 0)
+                sum4[v] += fj;
+        }
     }
-    Mold = 2.0 * step * (ends + sum4);
-    Mnew = step * (ends + sum);
-    while (!(fabs(Mnew - Mold) <= WS_QUAD_TOL * Mnew)) {
+    for (v = 0; v < nv; v++) {
+        Mold[v] = 2.0 * step * (ends[v] + sum4[v]);
+        Mnew[v] = step * (ends[v] + sum[v]);
+    }
+    *settled = 0;
+    for (;;) {
         long N2 = 2 * N;
         double step2 = 0.5 * WS_PI / (double)N2;
+        if (!done && fabs(Mnew[0] - Mold[0]) <= WS_QUAD_TOL * Mnew[0]) {
+            I[0] = Mnew[0];
+            *settled = done = 1;
+            if (nv == 1)
+                break;
+        }
+        if (done) {
+            for (v = 1; v < nv; v++)
+                err[v] = fabs(Mnew[v] - Mold[v]);
+            if (ws_sens_small(Mnew, err, WS_SENS_QUAD_TOL))
+                break;
+        }
         if (N2 > WS_QUAD_NMAX)
             return WHEELSET_ENOCONV;
         for (j = 1; j < N2; j += 2) {
             if (t < WS_NTABLE) {
-                rc = ws_orbit_node3(o, ws_nodes[t][0], ws_nodes[t][1], ws_nodes[t][2], &f, NULL);
+                rc = ws_node_v(o, ws_nodes[t][0], ws_nodes[t][1], ws_nodes[t][2], f);
                 t++;
             } else {
-                rc = ws_orbit_node(o, (double)j * step2, &f, NULL);
+                rc = ws_node_v_eps(o, (double)j * step2, f);
             }
             if (rc != WHEELSET_OK)
                 return rc;
-            sum += f;
+            for (v = 0; v < nv; v++)
+                sum[v] += f[v];
         }
-        Mold = Mnew;
-        Mnew = step2 * (ends + sum);
+        for (v = 0; v < nv; v++) {
+            Mold[v] = Mnew[v];
+            Mnew[v] = step2 * (ends[v] + sum[v]);
+        }
         N = N2;
     }
-    *I = Mnew;
+    for (v = 1; v < nv; v++)
+        I[v] = Mnew[v];
     return WHEELSET_OK;
 }
 
+/* The partials at the predicate's samples (ws_orbit_physical): the end
+ * value at eps = 0, the top and the 7 interior nodes; sets up *os. */
+static int ws_samples_s(const ws_orbit *o, ws_orbit_s *os, ws_samples *smp)
+{
+    long j;
+    int rc;
+    ws_orbit_s_setup(o, os);
+    ws_f0_s(os, smp->d0);
+    rc = ws_node_s(o, os, 0.0, 1.0, 0.5, smp->dtop); /* psi = 0, x = A/2 */
+    for (j = 1; j < WS_NSAMPLE && rc == WHEELSET_OK; j++)
+        rc = ws_node_s(o, os, ws_nodes[j - 1][0], ws_nodes[j - 1][1], ws_nodes[j - 1][2],
+                       smp->df[j - 1]);
+    return rc;
+}
+
 /*
- * |V| T of the orbit through (A, 0), A > 0 (a function of h, k, l only).
- * EDOMAIN when the orbit is not closed inside the physical region
- * (ws_orbit_physical, the predicate of wheelset_max_amplitude), ENOCONV
- * when the adaptive rule does not settle (not seen below A_max; see
- * wheelset_period).
+ * The quadrature of the period: out[0] = |V| T of the orbit through (A, 0),
+ * A > 0, and with sens also out[1..4] = its partials in (A, h, k, l), summed
+ * at the same nodes (the node and panel selection is the period's own; the
+ * partials may only add halvings or panels after the period has settled).
+ * Errors as ws_period_scaled; with sens also ENOCONV when the partials do
+ * not settle within the same limits.
  */
-static int ws_period_scaled(const wheelset_model *m, double A, double *VT)
+static int ws_period_quad(const wheelset_model *m, double A, double out[WS_NV], int sens)
 {
     ws_orbit o;
     ws_orbit_dd dd;
     ws_samples smp;
-    double rho, lam, lamt, I;
-    int rc = ws_orbit_physical(m, A, &o, &dd, &smp);
+    ws_orbit_s os;
+    double rho, lam, lamt, I[WS_NV];
+    int rc = ws_orbit_physical(m, A, &o, &dd, &smp), v, settled = 0;
     if (rc != WHEELSET_OK)
         return rc;
+    if (sens) {
+        rc = ws_samples_s(&o, &os, &smp);
+        if (rc != WHEELSET_OK)
+            return rc;
+        o.sens = &os;
+    }
     /* n(cos psi) falls from k - 1 + l at the top to n(cos A) at the turning
      * point, roughly like rho + (1 - rho) sin^2 eps (rho = n(cos A)/(k - 1 +
      * l)): a near singularity at eps ~ +-i lam, lam = sqrt(rho/(1 - rho)),
@@ -4093,15 +5202,37 @@ static int ws_period_scaled(const wheelset_model *m, double A, double *VT)
     if (lamt < lam)
         lam = lamt;
     if (lam < WS_SINH_LAMBDA) {
-        rc = ws_period_gk(&o, lam, &I);
+        rc = ws_period_gk(&o, lam, I);
     } else {
-        rc = ws_period_trapezoid(&o, &smp, &I);
-        if (rc == WHEELSET_ENOCONV) /* not settled: the adaptive rule, in eps */
-            rc = ws_period_gk(&o, 0.0, &I);
+        rc = ws_period_trapezoid(&o, &smp, I, &settled);
+        if (rc == WHEELSET_ENOCONV) { /* not settled: the adaptive rule, in eps */
+            double I0 = I[0];
+            rc = ws_period_gk(&o, 0.0, I);
+            if (settled) /* only the partials had not: the period stands */
+                I[0] = I0;
+        }
     }
     if (rc != WHEELSET_OK)
         return rc;
-    *VT = 4.0 * I;
+    for (v = 0; v < (sens ? WS_NV : 1); v++)
+        out[v] = 4.0 * I[v];
+    return WHEELSET_OK;
+}
+
+/*
+ * |V| T of the orbit through (A, 0), A > 0 (a function of h, k, l only).
+ * EDOMAIN when the orbit is not closed inside the physical region
+ * (ws_orbit_physical, the predicate of wheelset_max_amplitude), ENOCONV
+ * when the adaptive rule does not settle (not seen below A_max; see
+ * wheelset_period).
+ */
+static int ws_period_scaled(const wheelset_model *m, double A, double *VT)
+{
+    double out[WS_NV];
+    int rc = ws_period_quad(m, A, out, 0);
+    if (rc != WHEELSET_OK)
+        return rc;
+    *VT = out[0];
     return WHEELSET_OK;
 }
 
@@ -4365,6 +5496,124 @@ int wheelset_kinematic_conicity(const wheelset_geometry *g, double A, double *ga
     *gamma_kin = v;
     return WHEELSET_OK;
 }
+
+/* ------------------------------------------------------------------------
+ * Sensitivities of the period and the wavelength (issue 12).
+ * ------------------------------------------------------------------------ */
+
+/* |V| T and its partials in (A, h, k, l) for any finite A, the case split of
+ * ws_period_any (T even in A: the A partial is odd). */
+static int ws_period_any_s(const wheelset_model *m, double A, double X[WS_NV])
+{
+    double a = fabs(A), X0 = ws_period_scaled0(m), kl = ws_kl(m), one_l = 1.0 - m->l;
+    int rc;
+    if (a != 0.0 && !ws_amplitude_negligible(m, a)) {
+        rc = ws_period_quad(m, a, X, 1);
+    } else if (a >= WS_UNSEEN_AMPLITUDE) {
+        /* T(A) = T(0) to rounding, but dT/dA = -T(0) (3 mu/omega^2 + nu) A/4
+         * need not be negligible against the other partials: the quadrature's
+         * partials (the period keeps its shortcut value) */
+        rc = ws_period_quad(m, a, X, 1);
+        X[0] = X0;
+    } else {
+        /* A = 0 or below the evaluated range: Lorant's 2 pi h (1 - l)
+         * sqrt(k - 1 + l) and its partials; dT/dA = -T(0) (3 mu/omega^2 + nu)
+         * A/4 to O(A^3) (0 at A = 0; below 1e-120 T(0) here in the box) */
+        double muw, nu;
+        ws_mu_nu(m->l, one_l, kl, m->h * m->h, &muw, &nu);
+        X[0] = X0;
+        X[1] = a == 0.0 ? 0.0 : -0.25 * X0 * (3.0 * muw + nu) * a;
+        X[2] = X0 / m->h;
+        X[3] = 0.5 * X0 / kl;
+        X[4] = X0 * (0.5 / kl - 1.0 / one_l);
+        rc = WHEELSET_OK;
+    }
+    if (rc == WHEELSET_OK && A < 0.0)
+        X[1] = -X[1];
+    return rc;
+}
+
+/*
+ * Method: |V| T depends on (A, h, k, l) only, so dT/dV = -T/V exactly; the
+ * other partials are differentiated under the integral sign: the integrand
+ * of wheelset_period in forward-mode dual arithmetic (src/dual.h) at the
+ * same nodes, summed with the same weights (ws_period_quad; the sinh-map
+ * parameter held fixed), written with the orbit's powers of A taken out so
+ * that no derivative cancels (see ws_node_s).  The domain decision is
+ * wheelset_period's own (same EDOMAIN), and T is bit-identical to it.  The
+ * partials' sums must settle too: after the period has, the trapezoidal rule
+ * halves on (at most 128 intervals) and Gauss-Kronrod bisects on (at most
+ * 32 panels) until their error estimates are below 1e-9 of the largest
+ * partial, else ENOCONV.  |A| below the period's shortcut (T = T(0)): T(0),
+ * partials from the quadrature (A >= 1e-150) or Lorant's closed form
+ * (A = 0: dT/dA = 0).
+ * Errors: EINVAL for NULL, non-finite A or a non-physical model; EDOMAIN as
+ * wheelset_period (V = 0, |A| above A_max, overflow of T or a partial);
+ * ENOCONV as wheelset_period, or when the partials do not settle.
+ * Work: that of wheelset_period plus one dual evaluation per quadrature
+ * node (and per partial-only halving/panel).
+ */
+int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT[5])
+{
+    double X[WS_NV], aV, v, d[5];
+    int rc, i;
+    if (wheelset_model_check(m) != WHEELSET_OK || !T || !dT || !ws_finite(A))
+        return WHEELSET_EINVAL;
+    if (m->V == 0.0)
+        return WHEELSET_EDOMAIN;
+    rc = ws_period_any_s(m, A, X);
+    if (rc != WHEELSET_OK)
+        return rc;
+    aV = fabs(m->V);
+    v = X[0] / aV;
+    for (i = 0; i < 4; i++)
+        d[i] = X[i + 1] / aV;
+    d[4] = -v / m->V;
+    if (!ws_finite(v) || !ws_all_finite(d, 5))
+        return WHEELSET_EDOMAIN;
+    *T = v;
+    for (i = 0; i < 5; i++)
+        dT[i] = d[i];
+    return WHEELSET_OK;
+}
+
+/*
+ * Method: lambda = (d/h) X(A, h, k, l), X = |V| T of wheelset_period_sens,
+ * with h = tan alpha, k = R/(d h), l = r sin alpha/d
+ * (wheelset_model_from_geometry), by the chain rule:
+ *   dl/dA = (d/h) X_A,   dl/dR = X_k/h^2,   dl/dr = cos alpha X_l,
+ *   dl/dd = (X - k X_k - l X_l)/h,
+ *   dl/dalpha = (d/h^2) ((1 + h^2)(h X_h - X - k X_k) + l X_l),
+ *   dl/dv = 0 (lambda does not depend on v; v = 0 allowed).
+ * Special cases and errors as wheelset_wavelength (EINVAL as
+ * wheelset_model_from_geometry), and ENOCONV as wheelset_period_sens.
+ */
+int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambda, double dl[6])
+{
+    wheelset_model m;
+    double X[WS_NV], h, d, v, r[6];
+    int rc;
+    if (!lambda || !dl || !ws_finite(A) || wheelset_model_from_geometry(g, &m) != WHEELSET_OK)
+        return WHEELSET_EINVAL;
+    rc = ws_period_any_s(&m, A, X);
+    if (rc != WHEELSET_OK)
+        return rc;
+    h = m.h;
+    d = g->d;
+    v = d / h * X[0];
+    r[0] = d / h * X[1];
+    r[1] = X[3] / (h * h);
+    r[2] = d / (h * h) * ((1.0 + h * h) * ((h * X[2] - X[0]) - m.k * X[3]) + m.l * X[4]);
+    r[3] = cos(g->alpha) * X[4];
+    r[4] = ((X[0] - m.k * X[3]) - m.l * X[4]) / h;
+    r[5] = 0.0;
+    if (!ws_finite(v) || !ws_all_finite(r, 6))
+        return WHEELSET_EDOMAIN;
+    *lambda = v;
+    for (rc = 0; rc < 6; rc++)
+        dl[rc] = r[rc];
+    return WHEELSET_OK;
+}
 #undef WS_BETA_COND
 #undef WS_CUSP_PROBES
 #undef WS_GK_PANELS
@@ -4375,9 +5624,12 @@ int wheelset_kinematic_conicity(const wheelset_geometry *g, double A, double *ga
 #undef WS_MIN_TOL
 #undef WS_NSAMPLE
 #undef WS_NTABLE
+#undef WS_NV
 #undef WS_PI
 #undef WS_QUAD_NMAX
 #undef WS_QUAD_TOL
+#undef WS_SENS_GK_TOL
+#undef WS_SENS_QUAD_TOL
 #undef WS_SINH_LAMBDA
 #undef WS_TINY_AMPLITUDE
 #undef WS_UNSEEN_AMPLITUDE
@@ -4594,13 +5846,7 @@ static int rk4_core(wheelset_rhs f, void *user, size_t n, double t, double dt, d
 
 static int rk4_args_ok(wheelset_rhs f, size_t n, const double *y, const double *work)
 {
-    size_t i;
-    if (!f || !y || !work || n == 0 || n > RK4_N_MAX || !ws_rhs_len_ok(f, n))
-        return 0;
-    for (i = 0; i < n; i++)
-        if (!ws_finite(y[i]))
-            return 0;
-    return 1;
+    return f && y && work && n > 0 && n <= RK4_N_MAX && ws_rhs_len_ok(f, n) && ws_all_finite(y, n);
 }
 
 int wheelset_rk4_step(wheelset_rhs f, void *user, size_t n, double t, double dt, double *y,
@@ -4946,6 +6192,19 @@ int wheelset_rk45_event(double *state, wheelset_event g, void *user, int directi
 {
     return ws_ode_event(&RK45, state, g, user, direction, t_after, found, t_root, y_root);
 }
+
+int wheelset_rk45_until(wheelset_rhs f, void *user, size_t n, double *t, double t_end,
+                        double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                        void *g_user, int direction, double *work, wheelset_rk45_stats *stats)
+{
+    return ws_ode_until(&RK45, f, user, n, t, t_end, y, opts, g, g_user, direction, work,
+                        stats);
+}
+
+int wheelset_rk45_interval(const double *state, double *t_start, double *t_end)
+{
+    return ws_ode_interval(&RK45, state, t_start, t_end);
+}
 #undef A21
 #undef A31
 #undef A32
@@ -5157,6 +6416,7 @@ const char *wheelset_strerror(int code)
 {
     switch (code) {
     case WHEELSET_OK:         return "success";
+    case WHEELSET_EVENT:      return "an event root was reached (integration stopped there)";
     case WHEELSET_EINVAL:     return "invalid argument (NULL pointer, NaN/Inf or non-physical parameter)";
     case WHEELSET_EDOMAIN:    return "state or argument outside the model's domain";
     case WHEELSET_ESINGULAR:  return "a denominator of the model vanishes (singular state)";

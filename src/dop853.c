@@ -167,20 +167,20 @@ static const double D[4][12] = {
 
 /* ---------------------------------------------------------------- step */
 
-/* ys = y + h sum_j a_j k_j over the row r */
-static void stage_state(double *s, size_t n, const row *r, double h)
+/* ys = y + h sum_j a_j k_j over the row r.  Expanded into loops unrolled
+ * by the compiler (the rows are constants): each stage becomes a fixed sum,
+ * with the same operations in the same order as the loop over the row. */
+WS_ALWAYS_INLINE void stage_state(double *s, size_t n, const row *r, double h)
 {
     const double *y = ws_ode_cvec(s, n, V_Y);
     double *ys = ws_ode_vec(s, n, V_YS);
-    const double *k[12];
     size_t i;
     int m;
-    for (m = 0; m < r->cnt; m++)
-        k[m] = ws_ode_cvec(s, n, (unsigned)r->j[m]);
     for (i = 0; i < n; i++) {
         double acc = 0.0;
+#pragma GCC unroll 12
         for (m = 0; m < r->cnt; m++)
-            acc += r->a[m] * k[m][i];
+            acc += r->a[m] * ws_ode_cvec(s, n, (unsigned)r->j[m])[i];
         ys[i] = y[i] + h * acc;
     }
 }
@@ -213,31 +213,30 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc_trial != WHEELSET_OK)
             return rc_trial;
 
-        /* stages 2..12 */
-        for (st = 2; st <= 12 && rc == 0; st++) {
+        /* stages 2..12, unrolled: A[st] is then a constant row (gcc and clang
+         * honour the pragma; another compiler keeps the loops) */
+#pragma GCC unroll 11
+        for (st = 2; st <= 12; st++) {
             stage_state(s, n, &A[st], h);
             rc = call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, C[st], h, t_new),
                       &calls);
+            if (rc != 0)
+                break;
         }
         if (rc == 0) {
             /* new solution (into ys), error estimate */
             const double *k1 = ws_ode_cvec(s, n, 1), *k9 = ws_ode_cvec(s, n, 9);
             const double *k12 = ws_ode_cvec(s, n, 12);
-            const double *ke[8];
             double err5 = 0.0, err3 = 0.0, deno;
             int m;
-            for (m = 0; m < 8; m++)
-                ke[m] = ws_ode_cvec(s, n, (unsigned)ER.j[m]);
             {
                 const row *b = &A[13];
-                const double *kb[8];
-                for (m = 0; m < 8; m++)
-                    kb[m] = ws_ode_cvec(s, n, (unsigned)b->j[m]);
                 for (i = 0; i < n; i++) {
                     double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
+#pragma GCC unroll 8
                     for (m = 0; m < 8; m++) {
-                        sb += b->a[m] * kb[m][i];
-                        e5 += ER.a[m] * ke[m][i];
+                        sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
+                        e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
                     }
                     e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
                     ynew = y[i] + h * sb;
@@ -260,12 +259,8 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             if (!bad && err <= 1.0) {
                 /* f at the new point: next k1 (FSAL); failure rejects */
                 rc = call(f, user, s, n, 13, t_new, &calls);
-                if (rc == 0) {
-                    const double *k13 = ws_ode_cvec(s, n, 13);
-                    for (i = 0; i < n; i++)
-                        if (!ws_finite(k13[i]))
-                            bad = 1;
-                }
+                if (rc == 0 && !ws_all_finite(ws_ode_cvec(s, n, 13), n))
+                    bad = 1;
             }
         }
         if (rc == 0 && !bad && err <= 1.0 && dense) {
@@ -382,4 +377,17 @@ int wheelset_dop853_event(double *state, wheelset_event g, void *user, int direc
                           double t_after, int *found, double *t_root, double *y_root)
 {
     return ws_ode_event(&DOP853, state, g, user, direction, t_after, found, t_root, y_root);
+}
+
+int wheelset_dop853_until(wheelset_rhs f, void *user, size_t n, double *t, double t_end,
+                          double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                          void *g_user, int direction, double *work, wheelset_rk45_stats *stats)
+{
+    return ws_ode_until(&DOP853, f, user, n, t, t_end, y, opts, g, g_user, direction, work,
+                        stats);
+}
+
+int wheelset_dop853_interval(const double *state, double *t_start, double *t_end)
+{
+    return ws_ode_interval(&DOP853, state, t_start, t_end);
 }

@@ -47,9 +47,10 @@ static inline double ws_exp(double x)
     return x < WS_LOG_DBL_MIN ? 0.0 : exp(x);
 }
 
-static inline int ws_all_finite(const double *x, int n)
+/* 1 when x[0 .. n) are all finite (the one all-finite loop of the library). */
+static inline int ws_all_finite(const double *x, size_t n)
 {
-    int i;
+    size_t i;
     for (i = 0; i < n; i++)
         if (!ws_finite(x[i]))
             return 0;

@@ -1,7 +1,8 @@
 /*
  * ode.c - the method-independent part of the adaptive integrators
  * (rk45.c, dop853.c): options, the starting step, the state check,
- * statistics, the driver, dense output and event location.  A method is
+ * statistics, the drivers (plain and until a terminal event), dense
+ * output, event location and the step interval.  A method is
  * described by a ws_ode_method (ode.h): its magic number, its vectors, the
  * exponent of its starting step, its step and its interpolant.
  *
@@ -272,9 +273,8 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     if (!f || !y0 || !s || n == 0 || ws_ode_work_len(m, n) == 0 || !ws_rhs_len_ok(f, n)
         || !ws_finite(t0) || !ws_finite(t_end))
         return WHEELSET_EINVAL;
-    for (i = 0; i < n; i++)
-        if (!ws_finite(y0[i]))
-            return WHEELSET_EINVAL;
+    if (!ws_all_finite(y0, n))
+        return WHEELSET_EINVAL;
     if (read_opts(opts, &c) != WHEELSET_OK)
         return WHEELSET_EINVAL;
 
@@ -307,9 +307,8 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
         s[H_NFEV] = 1.0;
         if (rc != 0)
             return WHEELSET_ECALLBACK;
-        for (i = 0; i < n; i++)
-            if (!ws_finite(f0[i]))
-                return WHEELSET_ECALLBACK;
+        if (!ws_all_finite(f0, n))
+            return WHEELSET_ECALLBACK;
         if (c.h_init > 0.0) {
             h = fmin(fmin(c.h_init, c.h_max), ws_ode_absdiff(t_end, t0));
             h = t_end > t0 ? h : -h;
@@ -351,30 +350,81 @@ static void copy(double *dst, const double *src, size_t n)
         dst[i] = src[i];
 }
 
-int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
-                 double t_end, double *y, const wheelset_rk45_opts *opts, double *work,
-                 wheelset_rk45_stats *stats)
-{
-    int rc;
+/* A terminal event of a driver (ws_ode_until): g crossing in direction. */
+typedef struct ode_stop {
+    wheelset_event g;
+    void *user;
+    int direction;
+} ode_stop;
 
-    if (!t || !y || !work || !stats_ok(stats))
+static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
+                   double t, double *val);
+static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+                        void *user, int direction, double ta, double *ga, int *found,
+                        double *t_root);
+
+/* The driver of both methods, with a terminal event (stop != NULL: the
+ * state keeps the dense output, g is evaluated at the start point and
+ * searched in every accepted step; WHEELSET_EVENT with *t, y at the first
+ * root) or without. */
+static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
+                 double *work, wheelset_rk45_stats *stats)
+{
+    double ga = 0.0, root = 0.0;
+    int rc, found = 0;
+
+    if (!t || !y || !work || !stats_ok(stats) || (stop && !stop->g))
         return WHEELSET_EINVAL;
-    rc = start(m, f, user, n, *t, y, t_end, opts, work, 0);
+    rc = start(m, f, user, n, *t, y, t_end, opts, work, stop != NULL);
     if (rc == WHEELSET_EINVAL)
         return rc;
+    if (rc == WHEELSET_OK && stop && work[H_T] != t_end)
+        rc = event_g(m, work, n, stop->g, stop->user, work[H_T], &ga);
     if (rc == WHEELSET_OK) {
         const ws_ode_step_fn step = m->fn_step;
         while (work[H_T] != t_end) {
             rc = step(f, user, n, work);
             if (rc != WHEELSET_OK)
                 break;
+            if (stop) {
+                /* ga: g at the start of the step, then at its end */
+                rc = event_search(m, work, n, stop->g, stop->user, stop->direction,
+                                  work[H_TPREV], &ga, &found, &root);
+                if (rc != WHEELSET_OK || found)
+                    break;
+            }
         }
+    }
+    if (found) {
+        *t = root;
+        copy(y, ws_ode_cvec(work, n, m->v_scr), n); /* the interpolant at the root */
+        write_stats(work, stats);
+        return WHEELSET_EVENT;
     }
     /* the last accepted point, also on failure */
     *t = work[H_T];
     copy(y, ws_ode_cvec(work, n, WS_ODE_V_Y), n);
     write_stats(work, stats);
     return rc;
+}
+
+int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, double *work,
+                 wheelset_rk45_stats *stats)
+{
+    return drive(m, f, user, n, t, t_end, y, opts, NULL, work, stats);
+}
+
+int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                 void *g_user, int direction, double *work, wheelset_rk45_stats *stats)
+{
+    ode_stop stop;
+    stop.g = g;
+    stop.user = g_user;
+    stop.direction = direction;
+    return drive(m, f, user, n, t, t_end, y, opts, &stop, work, stats);
 }
 
 int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *state, double *t,
@@ -388,10 +438,8 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
         /* y and f(t, y) as the library stores them: finite, else damaged */
         const double *yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
         const double *fv = ws_ode_cvec(state, n, WS_ODE_V_F0);
-        size_t i;
-        for (i = 0; i < n; i++)
-            if (!ws_finite(yv[i]) || !ws_finite(fv[i]))
-                return WHEELSET_EINVAL;
+        if (!ws_all_finite(yv, n) || !ws_all_finite(fv, n))
+            return WHEELSET_EINVAL;
     }
     rc = m->fn_step(f, user, n, state);
     seal(state); /* the step changed the header, also on failure */
@@ -407,19 +455,30 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
 int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y,
                wheelset_rk45_stats *stats)
 {
-    size_t n = state_n(m, state), i;
+    size_t n = state_n(m, state);
     const double *yv;
     if (n == 0 || !stats_ok(stats))
         return WHEELSET_EINVAL;
     yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
-    for (i = 0; i < n; i++)
-        if (!ws_finite(yv[i]))
-            return WHEELSET_EINVAL; /* the library never stores such a y: damaged */
+    if (!ws_all_finite(yv, n))
+        return WHEELSET_EINVAL; /* the library never stores such a y: damaged */
     if (t)
         *t = state[H_T];
     if (y)
         copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
     write_stats(state, stats);
+    return WHEELSET_OK;
+}
+
+int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start, double *t_end)
+{
+    if (state_n(m, state) == 0)
+        return WHEELSET_EINVAL;
+    /* H_TPREV is the current t before any step */
+    if (t_start)
+        *t_start = state[H_TPREV];
+    if (t_end)
+        *t_end = state[H_T];
     return WHEELSET_OK;
 }
 
@@ -461,9 +520,8 @@ int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *
         const double *src = ws_ode_cvec(state, n,
                                         t == state[H_T] || state[H_HAVESTEP] == 0.0 ? WS_ODE_V_Y
                                                                                     : m->v_r1);
-        for (i = 0; i < n; i++)
-            if (!ws_finite(src[i]))
-                return WHEELSET_EDOMAIN;
+        if (!ws_all_finite(src, n))
+            return WHEELSET_EDOMAIN;
     } else {
         const double th = (t - state[H_TPREV]) / (state[H_T] - state[H_TPREV]);
         for (i = 0; i < n; i++)
@@ -488,11 +546,9 @@ static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g
 {
     double *scr = ws_ode_vec(s, n, m->v_scr);
     double v = 0.0;
-    size_t i;
     dense_eval(m, s, n, t, scr);
-    for (i = 0; i < n; i++)
-        if (!ws_finite(scr[i]))
-            return WHEELSET_EDOMAIN;
+    if (!ws_all_finite(scr, n))
+        return WHEELSET_EDOMAIN;
     if (g(t, scr, &v, user) != 0 || !ws_finite(v))
         return WHEELSET_ECALLBACK;
     *val = v;
@@ -546,14 +602,61 @@ static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_ev
     return WHEELSET_OK;
 }
 
+/* The first root of g crossing in direction in (ta, t] of the last step
+ * [t_prev, t] (ta inside it): g(ta) is *ga (the caller knows it); on return
+ * *found = 1, *t_root and the interpolant at it in the scratch vector v_scr,
+ * or *found = 0 and *ga = g at the end of the step.  One pass of
+ * EVENT_SAMPLES samples, then the refinement. */
+static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+                        void *user, int direction, double ta, double *ga, int *found,
+                        double *t_root)
+{
+    const double tp = s[H_TPREV], tc = s[H_T], dir = tc > tp ? 1.0 : -1.0;
+    double gta = *ga, root;
+    int sa = sgn(gta), rc;
+    size_t j;
+    for (j = 1; j <= EVENT_SAMPLES; j++) {
+        double tb = j == EVENT_SAMPLES ? tc
+                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
+        double gb;
+        int sb;
+        if (dir * (tb - ta) <= 0.0)
+            continue;
+        rc = event_g(m, s, n, g, user, tb, &gb);
+        if (rc != WHEELSET_OK)
+            return rc;
+        sb = sgn(gb);
+        if (sa != 0 && sb != sa) {
+            int crossing = sa < 0 ? 1 : -1;
+            if (direction == 0 || (direction > 0) == (crossing > 0)) {
+                rc = event_refine(m, s, n, g, user, ta, gta, tb, gb, &root);
+                if (rc != WHEELSET_OK)
+                    return rc;
+                dense_eval(m, s, n, root, ws_ode_vec(s, n, m->v_scr));
+                *t_root = root;
+                *found = 1;
+                return WHEELSET_OK;
+            }
+        }
+        ta = tb;
+        gta = gb;
+        sa = sb;
+    }
+    *ga = gta;
+    *found = 0;
+    return WHEELSET_OK;
+}
+
 int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *user,
                  int direction, double t_after, int *found, double *t_root, double *y_root)
 {
-    size_t n = state_n(m, state), j;
-    double tp, tc, dir, ta, ga, root;
-    int sa, rc;
+    size_t n = state_n(m, state);
+    double tp, tc, dir, ta, ga, root = 0.0;
+    int rc, fnd = 0;
 
-    if (n == 0 || !g || !found || !t_root || !y_root || !ws_finite(t_after))
+    /* t_after = -Inf: from the start of the last step, in either direction */
+    if (n == 0 || !g || !found || !t_root || !y_root
+        || !(ws_finite(t_after) || t_after == -HUGE_VAL))
         return WHEELSET_EINVAL;
     tp = state[H_TPREV];
     tc = state[H_T];
@@ -562,44 +665,20 @@ int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *
         return WHEELSET_OK;
     }
     dir = tc > tp ? 1.0 : -1.0;
-    ta = dir * (t_after - tp) < 0.0 ? tp : t_after;
+    ta = t_after == -HUGE_VAL || dir * (t_after - tp) < 0.0 ? tp : t_after;
     if (dir * (ta - tc) >= 0.0) {
         *found = 0;
         return WHEELSET_OK;
     }
     rc = event_g(m, state, n, g, user, ta, &ga);
+    if (rc == WHEELSET_OK)
+        rc = event_search(m, state, n, g, user, direction, ta, &ga, &fnd, &root);
     if (rc != WHEELSET_OK)
         return rc;
-    sa = sgn(ga);
-    for (j = 1; j <= EVENT_SAMPLES; j++) {
-        double tb = j == EVENT_SAMPLES ? tc
-                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
-        double gb;
-        int sb;
-        if (dir * (tb - ta) <= 0.0)
-            continue;
-        rc = event_g(m, state, n, g, user, tb, &gb);
-        if (rc != WHEELSET_OK)
-            return rc;
-        sb = sgn(gb);
-        if (sa != 0 && sb != sa) {
-            int crossing = sa < 0 ? 1 : -1;
-            if (direction == 0 || (direction > 0) == (crossing > 0)) {
-                double *scr = ws_ode_vec(state, n, m->v_scr);
-                rc = event_refine(m, state, n, g, user, ta, ga, tb, gb, &root);
-                if (rc != WHEELSET_OK)
-                    return rc;
-                dense_eval(m, state, n, root, scr);
-                copy(y_root, scr, n);
-                *t_root = root;
-                *found = 1;
-                return WHEELSET_OK;
-            }
-        }
-        ta = tb;
-        ga = gb;
-        sa = sb;
+    if (fnd) {
+        copy(y_root, ws_ode_cvec(state, n, m->v_scr), n);
+        *t_root = root;
     }
-    *found = 0;
+    *found = fnd;
     return WHEELSET_OK;
 }

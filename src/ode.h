@@ -9,8 +9,8 @@
  * stage derivative (both used by the starting step); the rest is the
  * method's.  Counters are doubles, exact below 2^53.  The method files hold
  * the tableau, the step and the dense output's evaluation; ode.c holds the
- * options, the starting step, the state check, statistics, the driver,
- * dense output and event location.
+ * options, the starting step, the state check, statistics, the drivers
+ * (plain and until a terminal event), dense output and event location.
  */
 #ifndef WHEELSET_ODE_H
 #define WHEELSET_ODE_H
@@ -38,7 +38,8 @@ enum {
     H_NREJ,
     H_ERROLD,   /* rk45's err_old^2, in [1e-8, 1]; dop853 keeps the initial 1e-8 */
     H_REJECTED, /* 1 right after a rejection (no growth), else 0 */
-    H_DENSE,    /* 1 for a stepping state (dense output kept), 0 for the driver */
+    H_DENSE,    /* 1 for a stepping state and the until driver (dense output
+                 * kept), 0 for the plain driver */
     H_HAVESTEP, /* 1 once a step was accepted, else 0 */
     H_CHECK,    /* check word over the 19 words above (ws_ode_check_word): an
                  * integer in [0, 2^53), rewritten after every change */
@@ -268,5 +269,10 @@ int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y
 int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *y);
 int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *user,
                  int direction, double t_after, int *found, double *t_root, double *y_root);
+int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+                 double t_end, double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                 void *g_user, int direction, double *work, wheelset_rk45_stats *stats);
+int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start,
+                    double *t_end);
 
 #endif

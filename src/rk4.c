@@ -82,13 +82,7 @@ static int rk4_core(wheelset_rhs f, void *user, size_t n, double t, double dt, d
 
 static int rk4_args_ok(wheelset_rhs f, size_t n, const double *y, const double *work)
 {
-    size_t i;
-    if (!f || !y || !work || n == 0 || n > RK4_N_MAX || !ws_rhs_len_ok(f, n))
-        return 0;
-    for (i = 0; i < n; i++)
-        if (!ws_finite(y[i]))
-            return 0;
-    return 1;
+    return f && y && work && n > 0 && n <= RK4_N_MAX && ws_rhs_len_ok(f, n) && ws_all_finite(y, n);
 }
 
 int wheelset_rk4_step(wheelset_rhs f, void *user, size_t n, double t, double dt, double *y,

@@ -286,3 +286,16 @@ int wheelset_rk45_event(double *state, wheelset_event g, void *user, int directi
 {
     return ws_ode_event(&RK45, state, g, user, direction, t_after, found, t_root, y_root);
 }
+
+int wheelset_rk45_until(wheelset_rhs f, void *user, size_t n, double *t, double t_end,
+                        double *y, const wheelset_rk45_opts *opts, wheelset_event g,
+                        void *g_user, int direction, double *work, wheelset_rk45_stats *stats)
+{
+    return ws_ode_until(&RK45, f, user, n, t, t_end, y, opts, g, g_user, direction, work,
+                        stats);
+}
+
+int wheelset_rk45_interval(const double *state, double *t_start, double *t_end)
+{
+    return ws_ode_interval(&RK45, state, t_start, t_end);
+}

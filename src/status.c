@@ -10,6 +10,7 @@ const char *wheelset_strerror(int code)
 {
     switch (code) {
     case WHEELSET_OK:         return "success";
+    case WHEELSET_EVENT:      return "an event root was reached (integration stopped there)";
     case WHEELSET_EINVAL:     return "invalid argument (NULL pointer, NaN/Inf or non-physical parameter)";
     case WHEELSET_EDOMAIN:    return "state or argument outside the model's domain";
     case WHEELSET_ESINGULAR:  return "a denominator of the model vanishes (singular state)";

@@ -74,7 +74,10 @@ static inline void ws_doc_print_list(FILE *f, int idx)
     }
     for (k = 0; k < ws_doc_table[idx].ncodes; k++) {
         int c = ws_doc_table[idx].codes[k];
-        fprintf(f, "%s%d (%s)", k ? ", " : "", c, c > 0 ? "retry" : wheelset_strerror(c));
+        /* 1 is WHEELSET_EVENT for the _until drivers, the retry of a wheelset_rhs */
+        fprintf(f, "%s%d (%s)", k ? ", " : "", c,
+                c > 0 && !strstr(ws_doc_table[idx].name, "_until") ? "retry"
+                                                                 : wheelset_strerror(c));
     }
 }
 
@@ -93,7 +96,8 @@ static inline int ws_doc_checked(int idx, int rc)
 }
 
 /* Under WS_DOC_WRAP, WS_DOC_CHECKED_METHOD(rk45) defines ws_doc_chk_rk45,
- * ws_doc_chk_rk45_init, _step, _get, _dense and _event: static functions
+ * ws_doc_chk_rk45_init, _step, _get, _dense, _event, _until and _interval:
+ * static functions
  * with the signatures of wheelset_rk45* that call them, checked, for tables
  * of function pointers (which the wrapping macros cannot see). */
 #ifdef WS_DOC_WRAP
@@ -116,7 +120,14 @@ static inline int ws_doc_checked(int idx, int rc)
     static int ws_doc_chk_##P##_event(double *s, wheelset_event g, void *user, int direction,    \
                                       double t_after, int *found, double *t_root,                \
                                       double *y_root)                                             \
-    { return wheelset_##P##_event(s, g, user, direction, t_after, found, t_root, y_root); }
+    { return wheelset_##P##_event(s, g, user, direction, t_after, found, t_root, y_root); }   \
+    static int ws_doc_chk_##P##_until(wheelset_rhs f, void *user, size_t n, double *t,           \
+                                      double t_end, double *y, const wheelset_rk45_opts *o,       \
+                                      wheelset_event g, void *g_user, int direction, double *work, \
+                                      wheelset_rk45_stats *st)                                    \
+    { return wheelset_##P##_until(f, user, n, t, t_end, y, o, g, g_user, direction, work, st); }  \
+    static int ws_doc_chk_##P##_interval(const double *s, double *t_start, double *t_end)        \
+    { return wheelset_##P##_interval(s, t_start, t_end); }
 #endif
 
 #endif

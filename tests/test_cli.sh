@@ -115,6 +115,11 @@ has "$tmp/out" "  nu                           = -4.0700582157" "analyze nu (cor
 has "$tmp/out" "mu/omega^2 = 0.8642439777" "analyze mu (corrected field)"
 has "$tmp/out" "  largest closed physical amplitude A_max = 202.2827" "analyze A_max"
 has "$tmp/out" "(A_max)" "analyze exact table"
+# the wavelength's sensitivities (wheelset_wavelength_sens): checked against
+# Lorant's lambda = 2 pi d-hat sqrt(R-hat/(h d)) by hand: d log lambda/d log R
+# = R/(2 R-hat) = 0.52102 (x 0.01 x 22.6366 m = 0.117942 m)
+has "$tmp/out" "  at A =  0.0 mrad: lambda changes by -0.120179 m per 1% of conicity, +0.117942 m per 1% of R" "analyze sensitivities (A = 0)"
+has "$tmp/out" "  at A = 10.0 mrad: lambda changes by" "analyze sensitivities (A = 10 mrad)"
 n=$(grep -Ec '^ +[0-9]+\.[0-9]  +[0-9]+\.[0-9]{10}  +[0-9]+\.[0-9]{8}  +[-+][0-9]\.[0-9]{6}e[-+][0-9]+$' "$tmp/out")
 if [ "$n" -eq 4 ]; then ok; else bad "analyze: $n rows in the beta table, expected 4"; fi
 # another geometry: a 1:20 cone, 50 m/s

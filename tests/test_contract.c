@@ -55,6 +55,14 @@ static int c_field_Y(const void *o, const double *a, void *out)
     q[0] = a[2]; q[1] = a[3]; q[2] = a[0]; q[3] = a[1];
     return wheelset_field_Y(M(o), q, D(out));
 }
+static int c_jac_X(const void *o, const double *a, void *out) { return wheelset_jacobian_X(M(o), a[0], a[1], D(out)); }
+static int c_jac_Z(const void *o, const double *a, void *out) { return wheelset_jacobian_Z(M(o), a[0], a[1], D(out)); }
+static int c_jac_Y(const void *o, const double *a, void *out)
+{
+    double q[4];
+    q[0] = a[2]; q[1] = a[3]; q[2] = a[0]; q[3] = a[1];
+    return wheelset_jacobian_Y(M(o), q, D(out));
+}
 static int c_omega(const void *o, const double *a, void *out) { (void)a; return wheelset_omega(M(o), D(out)); }
 static int c_klingel(const void *o, const double *a, void *out) { (void)a; return wheelset_omega_klingel(G(o), D(out)); }
 static int c_lorant(const void *o, const double *a, void *out) { (void)a; return wheelset_omega_lorant(G(o), D(out)); }
@@ -100,6 +108,9 @@ static const entry table[] = {
     { "wheelset_field_X", ON_MODEL, 2, 2 * sizeof(double), 2, 1, c_field_X },
     { "wheelset_field_Z", ON_MODEL, 2, 2 * sizeof(double), 2, 1, c_field_Z },
     { "wheelset_field_Y", ON_MODEL, 4, 4 * sizeof(double), 4, 1, c_field_Y },
+    { "wheelset_jacobian_X", ON_MODEL, 2, 4 * sizeof(double), 4, 1, c_jac_X },
+    { "wheelset_jacobian_Z", ON_MODEL, 2, 4 * sizeof(double), 4, 1, c_jac_Z },
+    { "wheelset_jacobian_Y", ON_MODEL, 4, 16 * sizeof(double), 16, 1, c_jac_Y },
     { "wheelset_rhs_X", ON_MODEL, 2, 2 * sizeof(double), 2, RHS_FLAG, c_rhs_X },
     { "wheelset_rhs_Z", ON_MODEL, 2, 2 * sizeof(double), 2, RHS_FLAG, c_rhs_Z },
     { "wheelset_rhs_XT", ON_MODEL, 3, 3 * sizeof(double), 3, RHS_FLAG, c_rhs_XT },
@@ -214,6 +225,11 @@ static void test_null_pointers(void **state)
         assert_true(wheelset_rhs_XT(0.0, NULL, out, (void *)(uintptr_t)&good_model) < 0);
         assert_true(out[0] == 1 && out[1] == 2 && out[2] == 3 && out[3] == 4);
         assert_int_equal(wheelset_model_check(NULL), WHEELSET_EINVAL);
+    }
+    {
+        double J[16] = { 1, 2, 3, 4 };
+        assert_int_equal(wheelset_jacobian_Y(&good_model, NULL, J), WHEELSET_EINVAL);
+        assert_true(J[0] == 1 && J[1] == 2 && J[2] == 3 && J[3] == 4 && J[15] == 0);
     }
     {
         double ps[2] = { 7.0, 7.0 };
@@ -399,16 +415,19 @@ static void test_strerror_and_version(void **state)
 {
     static const int codes[] = { WHEELSET_OK, WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR,
                                  WHEELSET_ESTEP, WHEELSET_EMAXSTEPS, WHEELSET_ECALLBACK,
-                                 WHEELSET_ENOCONV };
+                                 WHEELSET_ENOCONV, WHEELSET_EVENT };
     size_t i, j;
     (void)state;
     for (i = 0; i < sizeof codes / sizeof codes[0]; i++) {
         assert_non_null(wheelset_strerror(codes[i]));
         for (j = 0; j < i; j++)
             assert_string_not_equal(wheelset_strerror(codes[i]), wheelset_strerror(codes[j]));
-        if (codes[i] != WHEELSET_OK)
+        if (codes[i] != WHEELSET_OK && codes[i] != WHEELSET_EVENT)
             assert_true(codes[i] < 0);
     }
+    assert_int_equal(WHEELSET_EVENT, 1);
+    assert_string_not_equal(wheelset_strerror(WHEELSET_EVENT), "unknown error code");
+    assert_string_equal(wheelset_strerror(2), "unknown error code");
     assert_string_equal(wheelset_strerror(12345), "unknown error code");
     assert_string_equal(wheelset_strerror(-12345), "unknown error code");
     assert_int_equal(wheelset_version(), WHEELSET_VERSION_NUMBER);

@@ -1,5 +1,6 @@
 /* test_contract_beyond.c - the bad-input contract of the functions beyond
- * the thesis (wheelset_invariant, _period, _wavelength, _max_amplitude,
+ * the thesis (wheelset_invariant, _period, _wavelength, _period_sens,
+ * _wavelength_sens, _max_amplitude,
  * _equivalent_conicity, _kinematic_conicity), table-driven like
  * tests/test_contract.c: NULL pointers, NaN/+-Inf arguments and fields,
  * non-physical models and geometries, out-of-domain states and amplitudes
@@ -51,6 +52,9 @@ typedef struct entry {
 static int c_invariant(const void *o, const double *a, double *out) { return wheelset_invariant(M(o), a[0], a[1], out); }
 static int c_period(const void *o, const double *a, double *out) { return wheelset_period(M(o), a[0], out); }
 static int c_wavelength(const void *o, const double *a, double *out) { return wheelset_wavelength(G(o), a[0], out); }
+/* the sensitivities: out[0] = T or lambda, out[1..] the partials */
+static int c_period_sens(const void *o, const double *a, double *out) { return wheelset_period_sens(M(o), a[0], out, out ? out + 1 : NULL); }
+static int c_wavelength_sens(const void *o, const double *a, double *out) { return wheelset_wavelength_sens(G(o), a[0], out, out ? out + 1 : NULL); }
 static int c_max_amplitude(const void *o, const double *a, double *out) { (void)a; return wheelset_max_amplitude(M(o), out); }
 static int c_eq_conicity(const void *o, const double *a, double *out) { (void)a; return wheelset_equivalent_conicity(G(o), out); }
 static int c_kin_conicity(const void *o, const double *a, double *out) { return wheelset_kinematic_conicity(G(o), a[0], out); }
@@ -59,6 +63,8 @@ static const entry table[] = {
     { "wheelset_invariant", ON_MODEL, 2, 1, 0, E_STATE, c_invariant },
     { "wheelset_period", ON_MODEL, 1, 0, 1, E_PERIOD, c_period },
     { "wheelset_wavelength", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_wavelength },
+    { "wheelset_period_sens", ON_MODEL, 1, 0, 1, E_PERIOD, c_period_sens },
+    { "wheelset_wavelength_sens", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_wavelength_sens },
     { "wheelset_max_amplitude", ON_MODEL, 0, 0, 0, E_STATE, c_max_amplitude },
     { "wheelset_equivalent_conicity", ON_GEOMETRY, 0, 0, 0, E_STATE, c_eq_conicity },
     { "wheelset_kinematic_conicity", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_kin_conicity },
@@ -78,7 +84,7 @@ static const double good_args[2] = { 0.1, 0.02 };
 
 static int run(const entry *e, const void *obj, const double *a, int null_out, int *untouched)
 {
-    double out[2];
+    double out[7]; /* the _sens functions write 6 or 7 */
     int rc;
     memset(out, SENT, sizeof out);
     rc = e->call(obj, a, null_out ? NULL : out);
@@ -87,9 +93,15 @@ static int run(const entry *e, const void *obj, const double *a, int null_out, i
         memset(ref, SENT, sizeof ref);
         *untouched = memcmp(out, ref, sizeof out) == 0;
     }
-    if (rc == WHEELSET_OK && !null_out && !isfinite(out[0])) {
-        print_error("%s: OK with a non-finite output %g\n", e->name, out[0]);
-        fail();
+    if (rc == WHEELSET_OK && !null_out) {
+        unsigned char ref[sizeof out[0]];
+        size_t i;
+        memset(ref, SENT, sizeof ref);
+        for (i = 0; i < sizeof out / sizeof out[0]; i++) /* every output written */
+            if (memcmp(&out[i], ref, sizeof ref) != 0 && !isfinite(out[i])) {
+                print_error("%s: OK with a non-finite output %g\n", e->name, out[i]);
+                fail();
+            }
     }
     return rc;
 }

@@ -64,6 +64,10 @@ static void test_checker_rejects_undocumented_codes(void **state)
     assert_true(ws_doc_allows(i_omega, WHEELSET_EDOMAIN));
     assert_true(ws_doc_allows(i_rhs, 1));
     assert_true(ws_doc_allows(i_rk45, WHEELSET_EMAXSTEPS));
+    assert_true(ws_doc_allows_name("wheelset_rk45_until", WHEELSET_EVENT));
+    assert_true(ws_doc_allows_name("wheelset_dop853_until", WHEELSET_EVENT));
+    assert_false(ws_doc_allows(i_rk45, WHEELSET_EVENT));
+    assert_false(ws_doc_allows_name("wheelset_rk45_event", WHEELSET_EVENT));
     assert_true(ws_doc_allows_name("wheelset_period", WHEELSET_ENOCONV));
     /* undocumented for that function, or no code at all */
     assert_false(ws_doc_allows(i_omega, WHEELSET_ESTEP));
@@ -99,6 +103,7 @@ static void test_table_is_sane(void **state)
     static const char *const fns[] = {
         "wheelset_model_from_geometry", "wheelset_model_check", "wheelset_contact_solve",
         "wheelset_speed_S", "wheelset_field_X", "wheelset_field_Z", "wheelset_field_Y",
+        "wheelset_jacobian_X", "wheelset_jacobian_Z", "wheelset_jacobian_Y",
         "wheelset_rhs_X", "wheelset_rhs_Z", "wheelset_rhs_Y", "wheelset_rhs_XT", "wheelset_omega",
         "wheelset_omega_klingel", "wheelset_omega_lorant", "wheelset_cubic_coeffs",
         "wheelset_energy", "wheelset_kinetic", "wheelset_potential", "wheelset_momentum",
@@ -109,7 +114,10 @@ static void test_table_is_sane(void **state)
         "wheelset_rk45_init", "wheelset_rk45_step", "wheelset_rk45_get", "wheelset_rk45_dense",
         "wheelset_rk45_event", "wheelset_dop853", "wheelset_dop853_init", "wheelset_dop853_step",
         "wheelset_dop853_get", "wheelset_dop853_dense", "wheelset_dop853_event",
+        "wheelset_rk45_until", "wheelset_dop853_until", "wheelset_rk45_interval",
+        "wheelset_dop853_interval",
         "wheelset_invariant", "wheelset_period", "wheelset_wavelength", "wheelset_max_amplitude",
+        "wheelset_period_sens", "wheelset_wavelength_sens",
         "wheelset_equivalent_conicity", "wheelset_kinematic_conicity",
     };
     size_t i;
@@ -131,9 +139,11 @@ static void test_table_is_sane(void **state)
             assert_string_not_equal(wheelset_strerror(c < 0 ? c : WHEELSET_OK), "unknown error code");
             for (j = 0; j < k; j++)
                 assert_int_not_equal(c, ws_doc_table[idx].codes[j]);
-            /* +1 is the wheelset_rhs convention only */
+            /* +1 is the wheelset_rhs convention, or WHEELSET_EVENT of the
+             * _until drivers, only */
             if (c == 1)
-                assert_true(strncmp(fns[i], "wheelset_rhs_", 13) == 0);
+                assert_true(strncmp(fns[i], "wheelset_rhs_", 13) == 0
+                            || strstr(fns[i], "_until") != NULL);
         }
     }
 }
@@ -298,8 +308,18 @@ static void drive_integrators(const wheelset_model *m, double A, double span)
             note(i == 0 ? WS_DOC_wheelset_rk45_event : WS_DOC_wheelset_dop853_event,
                  i == 0 ? wheelset_rk45_event(s, g_psi, NULL, 0, t0, &found, &tr, yr)
                         : wheelset_dop853_event(s, g_psi, NULL, 0, t0, &found, &tr, yr));
+            note(i == 0 ? WS_DOC_wheelset_rk45_interval : WS_DOC_wheelset_dop853_interval,
+                 i == 0 ? wheelset_rk45_interval(s, &t0, &t1)
+                        : wheelset_dop853_interval(s, &t0, &t1));
         }
     }
+    /* until psi crosses zero (a quarter period from (A, 0)) or span */
+    t = 0.0; y[0] = A; y[1] = 0.0;
+    NOTE(wheelset_rk45_until, wheelset_rk45_until(wheelset_rhs_X, u, 2, &t, span, y, &o, g_psi,
+                                                  NULL, 0, work, &st));
+    t = 0.0; y[0] = A; y[1] = 0.0;
+    NOTE(wheelset_dop853_until, wheelset_dop853_until(wheelset_rhs_X, u, 2, &t, span, y, &o,
+                                                      g_psi, NULL, -1, work, &st));
 }
 
 /* Every function on model m (and its geometry), states and amplitudes
@@ -348,6 +368,9 @@ static void drive_model(const wheelset_model *m, int expensive, int hostile_arg)
         NOTE(wheelset_field_Z, wheelset_field_Z(m, psi, theta, out));
         pv[0] = 0.3; pv[1] = -2.0; pv[2] = psi; pv[3] = theta;
         NOTE(wheelset_field_Y, wheelset_field_Y(m, pv, out));
+        NOTE(wheelset_jacobian_X, wheelset_jacobian_X(m, psi, theta, out));
+        NOTE(wheelset_jacobian_Z, wheelset_jacobian_Z(m, psi, theta, out));
+        NOTE(wheelset_jacobian_Y, wheelset_jacobian_Y(m, pv, out));
         NOTE(wheelset_rhs_X, wheelset_rhs_X(0.0, pv + 2, out, u));
         NOTE(wheelset_rhs_Z, wheelset_rhs_Z(0.0, pv + 2, out, u));
         NOTE(wheelset_rhs_Y, wheelset_rhs_Y(0.0, pv, out, u));
@@ -398,6 +421,8 @@ static void drive_model(const wheelset_model *m, int expensive, int hostile_arg)
             A = -A;
         NOTE(wheelset_period, wheelset_period(m, A, out));
         NOTE(wheelset_wavelength, wheelset_wavelength(&g, A, out));
+        NOTE(wheelset_period_sens, wheelset_period_sens(m, A, out, out + 1));
+        NOTE(wheelset_wavelength_sens, wheelset_wavelength_sens(&g, A, out, out + 1));
         NOTE(wheelset_kinematic_conicity, wheelset_kinematic_conicity(&g, A, out));
     }
     {

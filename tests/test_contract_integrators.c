@@ -193,6 +193,10 @@ typedef struct method {
     int (*dense)(const double *state, double t, double *y);
     int (*event)(double *state, wheelset_event g, void *user, int direction, double t_after,
                  int *found, double *t_root, double *y_root);
+    int (*until)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
+                 const wheelset_rk45_opts *opts, wheelset_event g, void *g_user, int direction,
+                 double *work, wheelset_rk45_stats *stats);
+    int (*interval)(const double *state, double *t_start, double *t_end);
 } method;
 
 /* The tables call the library through checked wrappers (tests/doc_codes.h),
@@ -201,11 +205,13 @@ WS_DOC_CHECKED_METHOD(rk45)
 WS_DOC_CHECKED_METHOD(dop853)
 static const method rk45 = { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45,
                              ws_doc_chk_rk45_init, ws_doc_chk_rk45_step, ws_doc_chk_rk45_get,
-                             ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event };
+                             ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event, ws_doc_chk_rk45_until,
+                             ws_doc_chk_rk45_interval };
 static const method dop853 = { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853,
                                ws_doc_chk_dop853_init, ws_doc_chk_dop853_step,
                                ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
-                               ws_doc_chk_dop853_event };
+                               ws_doc_chk_dop853_event, ws_doc_chk_dop853_until,
+                               ws_doc_chk_dop853_interval };
 static const method *MT = &rk45;
 #define SET_METHOD(state) (MT = (const method *)*(state))
 
@@ -221,7 +227,10 @@ static wheelset_rk45_opts opts(double rtol, double atol)
     return o;
 }
 
-/* EINVAL writes nothing: *t, y, work and stats keep the sentinel. */
+static int g_psi(double t, const double *y, double *g, void *user);
+
+/* EINVAL writes nothing: *t, y, work and stats keep the sentinel; the same
+ * for the _until driver with the same arguments. */
 static void expect_rk45_einval(wheelset_rhs f, void *user, size_t n, int null_t, double t0,
                                double t_end, const double *y0, const wheelset_rk45_opts *o,
                                int null_work, const char *why)
@@ -248,6 +257,16 @@ static void expect_rk45_einval(wheelset_rhs f, void *user, size_t n, int null_t,
                            null_work ? NULL : work, &st);
         if (rc != WHEELSET_EINVAL) {
             print_error("%s with %s: rc = %d (%s), want EINVAL\n", MT->name, why, rc, wheelset_strerror(rc));
+            fail();
+        }
+        assert_memory_equal(&t, &tsave, sizeof t);
+        assert_memory_equal(y, ysave, sizeof y);
+        assert_true(all_sentinel(work, sizeof work));
+        assert_true(all_sentinel((unsigned char *)&st + sizeof st.size, sizeof st - sizeof st.size));
+        rc = MT->until(f, user, n, null_t ? NULL : &t, t_end, y0 ? y : NULL, o, g_psi, NULL, 0,
+                       null_work ? NULL : work, &st);
+        if (rc != WHEELSET_EINVAL) {
+            print_error("%s_until with %s: rc = %d (%s), want EINVAL\n", MT->name, why, rc, wheelset_strerror(rc));
             fail();
         }
         assert_memory_equal(&t, &tsave, sizeof t);
@@ -285,6 +304,20 @@ static void test_rk45_bad_arguments(void **state)
     expect_rk45_einval(wheelset_rhs_X, UM, 2, 0, 0.0, 1.0, NULL, &o, 0, "NULL y");
     expect_rk45_einval(wheelset_rhs_X, UM, 2, 0, 0.0, 1.0, y0, &o, 1, "NULL work");
     expect_rk45_einval(wheelset_rhs_X, UM, 0, 0, 0.0, 1.0, y0, &o, 0, "n = 0");
+    {
+        /* the _until drivers: NULL g, also for a zero span; nothing written */
+        double t = 0.0, y[2] = { 0.2, 0.0 }, work[128];
+        wheelset_rk45_stats st;
+        memset(work, SENT, sizeof work);
+        memset(&st, SENT, sizeof st);
+        st.size = sizeof st;
+        assert_int_equal(MT->until(wheelset_rhs_X, UM, 2, &t, 1.0, y, &o, NULL, NULL, 0, work, &st),
+                         WHEELSET_EINVAL);
+        assert_int_equal(MT->until(wheelset_rhs_X, UM, 2, &t, 0.0, y, &o, NULL, NULL, 0, work, &st),
+                         WHEELSET_EINVAL);
+        assert_true(t == 0.0 && y[0] == 0.2 && y[1] == 0.0 && all_sentinel(work, sizeof work));
+        assert_true(all_sentinel((unsigned char *)&st + sizeof st.size, sizeof st - sizeof st.size));
+    }
     for (i = 0; i < 3; i++) {
         double yb[4] = { 0.2, 0.0, 0.0, 0.0 };
         expect_rk45_einval(wheelset_rhs_X, UM, 2, 0, nonfinite[i], 1.0, y0, &o, 0, "non-finite t");
@@ -370,6 +403,21 @@ static void test_rk45_hostile_tolerances(void **state)
             if (rc == WHEELSET_OK)
                 assert_true(t == 5.0);
             assert_true(st.nfev <= 15 * 20000 + 1000);
+            /* until psi crosses zero (t = T/4 = 0.48 on the exact orbit) */
+            t = 0.0; y[0] = 0.2; y[1] = 0.0;
+            rc = MT->until(wheelset_rhs_X, UM, 2, &t, 5.0, y, &o, g_psi, NULL, 0, work, &st);
+            if (!(rc == WHEELSET_OK || rc == WHEELSET_EVENT || rc == WHEELSET_ESTEP
+                  || rc == WHEELSET_EMAXSTEPS || rc == WHEELSET_ECALLBACK || rc == WHEELSET_EDOMAIN)
+                || !all_finite(y, 2) || !isfinite(t)) {
+                print_error("%s_until rtol %g atol %g: rc = %d with t = %g, y = (%g, %g)\n",
+                            MT->name, tol[i], tol[j], rc, t, y[0], y[1]);
+                fail();
+            }
+            if (rc == WHEELSET_OK)
+                assert_true(t == 5.0);
+            if (rc == WHEELSET_EVENT)
+                assert_true(t > 0.0 && t < 5.0);
+            assert_true(st.nfev <= 15 * 20000 + 1000);
         }
 }
 
@@ -388,26 +436,32 @@ static void test_rk45_failing_rhs(void **state)
             double t = 0.0, y[2] = { 1.0, 0.0 }, work[128];
             bad_rhs b;
             int rc;
-            b.mode = mode; b.after = afters[a]; b.calls = 0;
-            st.size = sizeof st;
-            rc = MT->drive(rhs_bad, &b, 2, &t, 2.0, y, &o, work, &st);
-            assert_true(rc < 0 && rc != WHEELSET_EINVAL);
-            if (a == 0) {
-                /* at the initial point: nothing accepted, y and t as given;
-                 * huge but finite rates (mode 5) are no callback failure */
-                if (mode == 5)
-                    assert_true(rc == WHEELSET_ESTEP || rc == WHEELSET_EMAXSTEPS);
-                else
+            int u;
+            for (u = 0; u < 2; u++) {
+                t = 0.0; y[0] = 1.0; y[1] = 0.0;
+                b.mode = mode; b.after = afters[a]; b.calls = 0;
+                st.size = sizeof st;
+                /* u = 1: the _until driver, with g = psi (root pi/2 after the failure) */
+                rc = u ? MT->until(rhs_bad, &b, 2, &t, 2.0, y, &o, g_psi, NULL, 0, work, &st)
+                       : MT->drive(rhs_bad, &b, 2, &t, 2.0, y, &o, work, &st);
+                assert_true(rc < 0 && rc != WHEELSET_EINVAL);
+                if (a == 0) {
+                    /* at the initial point: nothing accepted, y and t as given;
+                     * huge but finite rates (mode 5) are no callback failure */
+                    if (mode == 5)
+                        assert_true(rc == WHEELSET_ESTEP || rc == WHEELSET_EMAXSTEPS);
+                    else
+                        assert_int_equal(rc, WHEELSET_ECALLBACK);
+                    assert_true(t == 0.0 && y[0] == 1.0 && y[1] == 0.0);
+                } else if (mode == 2) { /* < 0 stops; > 0 (modes 1, 6) asks for smaller steps */
                     assert_int_equal(rc, WHEELSET_ECALLBACK);
-                assert_true(t == 0.0 && y[0] == 1.0 && y[1] == 0.0);
-            } else if (mode == 2) { /* < 0 stops; > 0 (modes 1, 6) asks for smaller steps */
-                assert_int_equal(rc, WHEELSET_ECALLBACK);
-            } else {
-                assert_true(rc == WHEELSET_ESTEP || rc == WHEELSET_EMAXSTEPS || rc == WHEELSET_ECALLBACK);
+                } else {
+                    assert_true(rc == WHEELSET_ESTEP || rc == WHEELSET_EMAXSTEPS || rc == WHEELSET_ECALLBACK);
+                }
+                assert_true(isfinite(t) && all_finite(y, 2) && t <= 2.0);
+                if (a == 1)
+                    assert_true(t <= 0.5 + 1e-12 || mode == 5);
             }
-            assert_true(isfinite(t) && all_finite(y, 2) && t <= 2.0);
-            if (a == 1)
-                assert_true(t <= 0.5 + 1e-12 || mode == 5);
         }
 }
 
@@ -505,6 +559,8 @@ static void test_stepping_bad_states(void **state)
         assert_int_equal(MT->dense(s, 0.0, y), WHEELSET_EINVAL);
         memset(&found, SENT, sizeof found);
         assert_int_equal(MT->event(s, g_psi, NULL, 0, 0.0, &found, &tr, yr), WHEELSET_EINVAL);
+        assert_int_equal(MT->event(s, g_psi, NULL, 0, -HUGE_VAL, &found, &tr, yr), WHEELSET_EINVAL);
+        assert_int_equal(MT->interval(s, &t, y), WHEELSET_EINVAL);
         assert_true(all_sentinel(&t, sizeof t) && all_sentinel(y, sizeof y) && all_sentinel(&found, sizeof found));
     }
     {
@@ -514,6 +570,8 @@ static void test_stepping_bad_states(void **state)
         assert_int_equal(MT->get(NULL, &t, y, NULL), WHEELSET_EINVAL);
         assert_int_equal(MT->dense(NULL, 0.0, y), WHEELSET_EINVAL);
         assert_int_equal(MT->event(NULL, g_psi, NULL, 0, 0.0, &found, &tr, yr), WHEELSET_EINVAL);
+        assert_int_equal(MT->interval(NULL, &t, y), WHEELSET_EINVAL);
+        assert_int_equal(MT->interval(NULL, NULL, NULL), WHEELSET_EINVAL);
     }
 }
 
@@ -553,7 +611,8 @@ static void test_stepping_bad_arguments(void **state)
         assert_true(all_finite(y, 2));
     }
     {
-        const double bad_after[] = { NAN, HUGE_VAL, -HUGE_VAL };
+        /* -Inf is the start of the step (since 1.1), not an error */
+        const double bad_after[] = { NAN, HUGE_VAL, -NAN };
         size_t k;
         for (k = 0; k < 3; k++) {
             memset(&found, SENT, sizeof found);
@@ -579,6 +638,19 @@ static void test_stepping_bad_arguments(void **state)
             assert_true(rc == WHEELSET_ECALLBACK || rc == WHEELSET_OK);
             if (rc == WHEELSET_OK && found)
                 assert_true(isfinite(tr) && all_finite(yr, 2));
+        }
+        {
+            /* t_after = -Inf: the start of the last step, the interval's */
+            double ta, tb, tr2, yr2[2];
+            int found2;
+            memset(&ta, SENT, sizeof ta);
+            assert_int_equal(MT->interval(s, &ta, &tb), WHEELSET_OK);
+            assert_true(ta == t0 && tb == t1);
+            assert_int_equal(MT->event(s, g_psi, NULL, 0, -HUGE_VAL, &found, &tr, yr), WHEELSET_OK);
+            assert_int_equal(MT->event(s, g_psi, NULL, 0, ta, &found2, &tr2, yr2), WHEELSET_OK);
+            assert_int_equal(found, found2);
+            if (found)
+                assert_true(tr == tr2 && yr[0] == yr2[0] && yr[1] == yr2[1]);
         }
         /* odd directions are just signs */
         assert_int_equal(MT->event(s, g_psi, NULL, 1000, t0, &found, &tr, yr), WHEELSET_OK);

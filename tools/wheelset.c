@@ -213,7 +213,8 @@ static void help_analyze(FILE *f)
           "Prints the hunting analysis of a wheelset: the dimensionless model, the\n"
           "linear hunting frequency and wavelength (the model's, Lorant's, Klingel's),\n"
           "the third-order oscillator, the first-order amplitude-dependent frequency,\n"
-          "the physical region and the exact amplitude-dependent period and wavelength.\n\n",
+          "the physical region and the exact amplitude-dependent period and wavelength,\n"
+          "with the change of the wavelength per 1% of conicity and per 1% of R.\n\n",
           f);
     fputs(GEOMETRY_HELP, f);
 }
@@ -306,6 +307,19 @@ static int cmd_analyze(int argc, char **argv)
             printf("  equivalent conicity (rolling-radius difference / 2y at zero yaw) = %.8f\n", ge);
         if (wheelset_kinematic_conicity(&g, 0.0, &gk0) == WHEELSET_OK)
             printf("  kinematic conicity at A -> 0 (4 pi^2 R-hat d-hat / lambda^2)     = %.8f\n", gk0);
+    }
+    {
+        /* wheelset_wavelength_sens: d lambda/d alpha and d lambda/d R; a 1 %
+         * change of the conicity h = tan alpha is d alpha = 0.01 h/(1 + h^2) */
+        static const double sens_mrad[] = { 0.0, 10.0 };
+        size_t j;
+        for (j = 0; j < sizeof sens_mrad / sizeof sens_mrad[0]; j++) {
+            double A = sens_mrad[j] * 1e-3, lam, dl[6];
+            if (A > A_max || wheelset_wavelength_sens(&g, A, &lam, dl) != WHEELSET_OK)
+                continue;
+            printf("  at A = %4.1f mrad: lambda changes by %+.6f m per 1%% of conicity, %+.6f m per 1%% of R\n",
+                   sens_mrad[j], 0.01 * m.h / (1.0 + m.h * m.h) * dl[2], 0.01 * g.R * dl[1]);
+        }
     }
     printf("  %10s  %14s  %14s  %14s  %12s  %12s  %12s\n", "A [mrad]", "lambda [m]", "2pi/T [rad/s]",
            "beta [rad/s]", "beta err [%]", "omega err [%]", "gamma_kin");

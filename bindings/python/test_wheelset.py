@@ -123,6 +123,44 @@ class TestModel(unittest.TestCase):
         for a, b in zip(dq, (self.m.V / self.m.h, G * S) + X):
             self.assertTrue(close(a, b, 1e-11), (a, b))
 
+    def test_jacobians(self):
+        # against central differences of the field written in Python (field_py)
+        psi, theta = 0.01, 0.0004
+        dp, dt = 1e-7, 1e-8
+        fx = lambda p, t: field_py(self.m, p, t)[2]
+        fz = lambda p, t: field_py(self.m, p, t)[3]
+        fg = lambda p, t: field_py(self.m, p, t)[1] * field_py(self.m, p, t)[0]
+
+        def fd(f):
+            a, b = f(psi + dp, theta), f(psi - dp, theta)
+            c, d = f(psi, theta + dt), f(psi, theta - dt)
+            return [(a[i] - b[i]) / (2 * dp) for i in range(2)], \
+                   [(c[i] - d[i]) / (2 * dt) for i in range(2)]
+
+        for got, f in ((ws.jacobian_X(self.m, psi, theta), fx),
+                       (ws.jacobian_Z(self.m, psi, theta), fz)):
+            self.assertEqual(len(got), 4)
+            dpsi, dth = fd(f)
+            for r in range(2):
+                scale = max(abs(got[2 * r]), abs(got[2 * r + 1]))
+                self.assertLess(abs(got[2 * r] - dpsi[r]), 1e-6 * scale)
+                self.assertLess(abs(got[2 * r + 1] - dth[r]), 1e-6 * scale)
+        JY = ws.jacobian_Y(self.m, (0.5, 1.0, psi, theta))
+        self.assertEqual(len(JY), 16)
+        self.assertEqual(JY[10:12] + JY[14:16], ws.jacobian_X(self.m, psi, theta))
+        self.assertEqual(JY[0:6] + JY[8:10] + JY[12:14], (0.0,) * 10)
+        a = (fg(psi + dp, theta) - fg(psi - dp, theta)) / (2 * dp)
+        b = (fg(psi, theta + dt) - fg(psi, theta - dt)) / (2 * dt)
+        scale = max(abs(JY[6]), abs(JY[7]))
+        self.assertLess(abs(JY[6] - a), 1e-6 * scale)
+        self.assertLess(abs(JY[7] - b), 1e-6 * scale)
+        with self.assertRaises(ws.DomainError):
+            ws.jacobian_X(self.m, 2.0, 0.0)
+        with self.assertRaises(ws.InvalidArgument):
+            ws.jacobian_Z(self.m, float('nan'), 0.0)
+        with self.assertRaises(ValueError):
+            ws.jacobian_Y(self.m, (0.5, 1.0, psi))
+
     def test_contact_and_phase(self):
         c = ws.contact_solve(self.m, 0.0, 0.0)
         self.assertEqual(c.flags, ws.CONTACT_APEX_OK | ws.CONTACT_BASE_OK)
@@ -177,6 +215,29 @@ class TestModel(unittest.TestCase):
             ws.period(self.m, 2 * amax)
         self.assertTrue(math.isfinite(ws.equivalent_conicity(self.g)))
         self.assertGreater(ws.kinematic_conicity(self.g, A), 0.0)
+
+    def test_sensitivities(self):
+        A = 0.01
+        T, dT = ws.period_sens(self.m, A)
+        self.assertEqual(T, ws.period(self.m, A))
+        self.assertEqual(len(dT), 5)
+        self.assertTrue(close(dT[4], -T / self.m.V, 1e-15))
+        # dT/dh against a central difference of period (step 1e-6 relative)
+        h = self.m.h
+        mp_ = ws.Model(h=h * (1 + 1e-6), k=self.m.k, l=self.m.l, V=self.m.V)
+        mm_ = ws.Model(h=h * (1 - 1e-6), k=self.m.k, l=self.m.l, V=self.m.V)
+        fd = (ws.period(mp_, A) - ws.period(mm_, A)) / (2e-6 * h)
+        self.assertTrue(close(dT[1], fd, 1e-7))
+        T0, dT0 = ws.period_sens(self.m, 0.0)
+        self.assertEqual(dT0[0], 0.0)
+        lam, dl = ws.wavelength_sens(self.g, A)
+        self.assertEqual(lam, ws.wavelength(self.g, A))
+        self.assertEqual(len(dl), 6)
+        self.assertEqual(dl[5], 0.0)
+        with self.assertRaises(ws.DomainError):
+            ws.period_sens(self.m, 2 * ws.max_amplitude(self.m))
+        with self.assertRaises(TypeError):
+            ws.wavelength_sens(self.g, None)
 
 
 class TestIntegrators(unittest.TestCase):
@@ -264,6 +325,79 @@ class TestIntegrators(unittest.TestCase):
         self.assertEqual(len(crossings), 1)
         self.assertTrue(close(crossings[0], T / 4, 1e-7), (crossings, T))
         self.assertGreater(s.get()[2].naccept, 0)
+
+    def test_until_half_periods(self):
+        # wheelset_rk45_until / wheelset_dop853_until: psi crosses zero at
+        # T/4 + k T/2 (T from the quadrature of the first integral)
+        A = 0.02
+        T = ws.period(self.m, A)
+        for until, tol in ((ws.rk45_until, 1e-10), (ws.dop853_until, 1e-12)):
+            t, y, roots = 0.0, [A, 0.0], []
+            for k in range(4):
+                t, y, st, event = until('X', y, t, 10 * T, lambda t, y: y[0], model=self.m,
+                                        rtol=tol, atol=tol * A)
+                self.assertTrue(event)
+                self.assertLess(abs(y[0]), 1e-12)
+                roots.append(t)
+            for k, r in enumerate(roots):
+                self.assertLess(abs(r - (T / 4 + k * T / 2)), 1e-7, (until, roots, T))
+            # direction: only rising crossings (3T/4); none before t_end
+            t, y, st, event = until('X', [A, 0.0], 0.0, T, lambda t, y: y[0], direction=1,
+                                    model=self.m, rtol=tol, atol=tol * A)
+            self.assertTrue(event and close(t, 0.75 * T, 1e-7), (t, T))
+            t, y, st, event = until('X', [A, 0.0], 0.0, 0.2 * T, lambda t, y: y[0],
+                                    model=self.m, rtol=tol, atol=tol * A)
+            self.assertFalse(event)
+            self.assertEqual(t, 0.2 * T)
+            self.assertGreater(st.naccept, 0)
+
+    def test_until_python_callbacks_and_errors(self):
+        calls = []
+
+        def f(t, y):
+            calls.append(t)
+            return [y[1], -y[0]]
+        t, y, st, event = ws.rk45_until(f, [1.0, 0.0], 0.0, 10.0, lambda t, y: y[0],
+                                        rtol=1e-10, atol=1e-12)
+        self.assertTrue(event and close(t, math.pi / 2, 1e-8), t)
+        self.assertEqual(st.nfev, len(calls))
+
+        def g(t, y):
+            if t > 1.0:
+                raise KeyError('boom')
+            return y[0]
+        with self.assertRaises(KeyError) as cm:
+            ws.dop853_until(f, [1.0, 0.0], 0.0, 10.0, g)
+        self.assertIsInstance(cm.exception.__cause__, ws.CallbackError)
+        with self.assertRaises(TypeError):
+            ws.rk45_until(f, [1.0, 0.0], 0.0, 10.0, None)
+        with self.assertRaises(ws.InvalidArgument):
+            ws.rk45_until(f, [1.0, 0.0], 0.0, float('nan'), lambda t, y: y[0])
+        with self.assertRaises(ValueError):
+            ws.rk45_until(f, [1.0, 0.0], 0.0, 1.0, lambda t, y: y[0], direction=2 ** 40)
+        self.assertEqual(ws.EVENT, 1)
+        self.assertIn('event', ws.strerror(ws.EVENT))
+
+    def test_stepper_interval_and_event_from_step_start(self):
+        for method in ('rk45', 'dop853'):
+            s = ws.Stepper(lambda t, y: [y[1], -y[0]], [1.0, 0.0], 0.0, 5.0, method=method,
+                           rtol=1e-10, atol=1e-12)
+            self.assertEqual(s.interval(), (0.0, 0.0))
+            self.assertIsNone(s.event(lambda t, y: y[0]))
+            roots = []
+            while s.get()[0] < 5.0:
+                t, _ = s.step()
+                a, b = s.interval()
+                self.assertEqual(b, t)
+                self.assertLess(a, b)
+                ev = s.event(lambda t, y: y[0])          # t_after = -inf
+                self.assertEqual(ev, s.event(lambda t, y: y[0], a))
+                if ev:
+                    roots.append(ev[0])
+            self.assertEqual(len(roots), 2)
+            self.assertTrue(close(roots[1], 1.5 * math.pi, 1e-8), roots)
+            with self.assertRaises(ws.InvalidArgument):
+                s.event(lambda t, y: y[0], float('nan'))
 
 
 

@@ -53,6 +53,7 @@ __all__ = [
     'version', 'strerror', 'available',
     'model_from_geometry', 'model_check', 'contact_solve',
     'speed_S', 'field_X', 'field_Z', 'field_Y',
+    'jacobian_X', 'jacobian_Z', 'jacobian_Y',
     'omega', 'omega_klingel', 'omega_lorant', 'cubic_coeffs',
     'energy', 'kinetic', 'potential', 'momentum', 'hamiltonian', 'hamilton_eqs',
     'lagrangian', 'beta', 'approx_psi',
@@ -60,6 +61,7 @@ __all__ = [
     'invariant', 'period', 'wavelength', 'max_amplitude', 'equivalent_conicity',
     'kinematic_conicity',
     'rk4', 'rk4_X', 'rk4_Y', 'rk45', 'dop853', 'Stepper',
+    'rk45_until', 'dop853_until',
 ]
 
 # the library release this binding is written for (= wheelset.h's
@@ -76,6 +78,7 @@ ESTEP = -4
 EMAXSTEPS = -5
 ECALLBACK = -6
 ENOCONV = -7
+EVENT = 1   # not an error: the _until drivers stopped at an event root
 
 CONTACT_APEX_OK = 1
 CONTACT_BASE_OK = 2
@@ -359,6 +362,9 @@ for _name, _res, _args in [
     ('field_X', _I, (_P(Model), _D, _D, _PD)),
     ('field_Z', _I, (_P(Model), _D, _D, _PD)),
     ('field_Y', _I, (_P(Model), _PD, _PD)),
+    ('jacobian_X', _I, (_P(Model), _D, _D, _PD)),
+    ('jacobian_Z', _I, (_P(Model), _D, _D, _PD)),
+    ('jacobian_Y', _I, (_P(Model), _PD, _PD)),
     ('omega', _I, (_P(Model), _PD)),
     ('omega_klingel', _I, (_P(Geometry), _PD)),
     ('omega_lorant', _I, (_P(Geometry), _PD)),
@@ -379,6 +385,8 @@ for _name, _res, _args in [
     ('invariant', _I, (_P(Model), _D, _D, _PD)),
     ('period', _I, (_P(Model), _D, _PD)),
     ('wavelength', _I, (_P(Geometry), _D, _PD)),
+    ('period_sens', _I, (_P(Model), _D, _PD, _PD)),
+    ('wavelength_sens', _I, (_P(Geometry), _D, _PD, _PD)),
     ('max_amplitude', _I, (_P(Model), _PD)),
     ('equivalent_conicity', _I, (_P(Geometry), _PD)),
     ('kinematic_conicity', _I, (_P(Geometry), _D, _PD)),
@@ -394,6 +402,9 @@ for _name, _res, _args in [
     ('rk45_get', _I, (_PD, _PD, _PD, _P(Rk45Stats))),
     ('rk45_dense', _I, (_PD, _D, _PD)),
     ('rk45_event', _I, (_PD, _EVENT, _VP, _I, _D, _PI, _PD, _PD)),
+    ('rk45_until', _I, (_RHS, _VP, _SZ, _PD, _D, _PD, _P(Rk45Opts), _EVENT, _VP, _I, _PD,
+                        _P(Rk45Stats))),
+    ('rk45_interval', _I, (_PD, _PD, _PD)),
     ('dop853_work_len', _SZ, (_SZ,)),
     ('dop853', _I, (_RHS, _VP, _SZ, _PD, _D, _PD, _P(Rk45Opts), _PD, _P(Rk45Stats))),
     ('dop853_init', _I, (_RHS, _VP, _SZ, _D, _PD, _D, _P(Rk45Opts), _PD, _SZ)),
@@ -401,6 +412,9 @@ for _name, _res, _args in [
     ('dop853_get', _I, (_PD, _PD, _PD, _P(Rk45Stats))),
     ('dop853_dense', _I, (_PD, _D, _PD)),
     ('dop853_event', _I, (_PD, _EVENT, _VP, _I, _D, _PI, _PD, _PD)),
+    ('dop853_until', _I, (_RHS, _VP, _SZ, _PD, _D, _PD, _P(Rk45Opts), _EVENT, _VP, _I, _PD,
+                          _P(Rk45Stats))),
+    ('dop853_interval', _I, (_PD, _PD, _PD)),
 ]:
     _c[_name] = _bind(_name, _res, *_args)
 
@@ -526,6 +540,24 @@ def field_Y(m, q):
     return _outn('field_Y', 4, _model(m), q)
 
 
+def jacobian_X(m, psi, theta):
+    """Jacobian of field_X, row-major (dpsi'/dpsi, dpsi'/dtheta, dtheta'/dpsi,
+    dtheta'/dtheta) [1/s] (since 1.1)."""
+    return _outn('jacobian_X', 4, _model(m), _real(psi, 'psi'), _real(theta, 'theta'))
+
+
+def jacobian_Z(m, psi, theta):
+    """Jacobian of field_Z, row-major, as jacobian_X (since 1.1)."""
+    return _outn('jacobian_Z', 4, _model(m), _real(psi, 'psi'), _real(theta, 'theta'))
+
+
+def jacobian_Y(m, q):
+    """Jacobian of field_Y, 16 numbers row-major: [4 i + j] = d(dq_i/dt)/dq_j
+    for q = (x/d, phi, psi, theta) (exactly 4 numbers) (since 1.1)."""
+    q = _vec(q, 'q', 4)
+    return _outn('jacobian_Y', 16, _model(m), q)
+
+
 def omega(m):
     return _out1('omega', _model(m))
 
@@ -620,6 +652,24 @@ def period(m, A):
 def wavelength(g, A):
     """Kinematic wavelength [m] at yaw amplitude A."""
     return _out1('wavelength', _geometry(g), _real(A, 'A'))
+
+
+def period_sens(m, A):
+    """(T, (dT/dA, dT/dh, dT/dk, dT/dl, dT/dV)) of the orbit through (A, 0)
+    (since 1.1)."""
+    T = ctypes.c_double()
+    dT = (ctypes.c_double * 5)()
+    _call('period_sens', _model(m), _real(A, 'A'), ctypes.byref(T), dT)
+    return T.value, tuple(dT)
+
+
+def wavelength_sens(g, A):
+    """(lambda, (dl/dA, dl/dR, dl/dalpha, dl/dr, dl/dd, dl/dv = 0)) [m]
+    (since 1.1)."""
+    lam = ctypes.c_double()
+    dl = (ctypes.c_double * 6)()
+    _call('wavelength_sens', _geometry(g), _real(A, 'A'), ctypes.byref(lam), dl)
+    return lam.value, tuple(dl)
 
 
 def max_amplitude(m):
@@ -761,6 +811,70 @@ def _adaptive(method, f, y0, t0, t_end, model, rtol, atol, h_init, h_min, h_max,
     return t.value, list(y), stats
 
 
+class _Event(object):
+    """An event function g(t, y) -> real number for the C event search; an
+    exception is kept in .error and re-raised after the C call."""
+
+    def __init__(self, g, n):
+        if not callable(g):
+            raise TypeError('g must be callable, not %s' % type(g).__name__)
+        self.error = None
+
+        def trampoline(t, y, out, user):
+            try:
+                v = g(t, y[:n])
+                out[0] = v if type(v) is float else _real(v, 'g(t, y)')
+                return 0
+            except BaseException as e:
+                if self.error is None:
+                    self.error = e
+                return -1
+        self.cfunc = _EVENT(trampoline)
+
+
+def _until(method, f, y0, t0, t_end, g, direction, model, rtol, atol, h_init, h_min, h_max,
+           max_steps):
+    y = _vec(y0)
+    n = len(y)
+    t = ctypes.c_double(_real(t0, 't0'))
+    t_end = _real(t_end, 't_end')
+    direction = _int(direction, 'direction', _INT_MIN, _INT_MAX)
+    opts = _opts(rtol, atol, h_init, h_min, h_max, max_steps)
+    rhs = _Rhs(f, n, model)
+    ev = _Event(g, n)
+    work = (ctypes.c_double * _fn(method + '_work_len')(n))()
+    stats = _stats()
+    name = method + '_until'
+    rc = _fn(name)(rhs.cfunc, rhs.user, n, ctypes.byref(t), t_end, y, ctypes.byref(opts),
+                   ev.cfunc, None, direction, work, ctypes.byref(stats))
+    if rc == EVENT:
+        return t.value, list(y), stats, True
+    if rc != OK and ev.error is not None:
+        rhs.error = None
+        raise ev.error from _ERRORS.get(rc, WheelsetError)(rc, 'wheelset_' + name)
+    rhs.check(rc, name)
+    return t.value, list(y), stats, False
+
+
+def rk45_until(f, y0, t0, t_end, g, direction=0, model=None, rtol=1e-6, atol=1e-6, h_init=0.0,
+               h_min=0.0, h_max=0.0, max_steps=0):
+    """rk45 from (t0, y0) until t_end or the first root of g(t, y) crossing in
+    direction (> 0 rising, < 0 falling, 0 both), whichever comes first
+    (wheelset_rk45_until, since 1.1); returns (t, y, Rk45Stats, event):
+    event is True with (t, y) at the root, False at t_end.  A zero of g at
+    t0 is not an event, so calling again from (t, y) finds the next root.
+    An exception in f or g is re-raised (chained to the CallbackError)."""
+    return _until('rk45', f, y0, t0, t_end, g, direction, model, rtol, atol, h_init, h_min,
+                  h_max, max_steps)
+
+
+def dop853_until(f, y0, t0, t_end, g, direction=0, model=None, rtol=1e-9, atol=1e-9,
+                 h_init=0.0, h_min=0.0, h_max=0.0, max_steps=0):
+    """DOP853 as rk45_until (wheelset_dop853_until); returns (t, y, Rk45Stats, event)."""
+    return _until('dop853', f, y0, t0, t_end, g, direction, model, rtol, atol, h_init, h_min,
+                  h_max, max_steps)
+
+
 def rk4_X(m, y0, t0, t1, nsteps):
     """RK4 of the field X in C without a callback (wheelset_rk4_X, since 1.1):
     y0 = (psi, theta), nsteps (>= 1) steps from t0 to t1 [s]; returns y(t1),
@@ -842,33 +956,30 @@ class Stepper(object):
         """y(t) for t inside the last accepted step."""
         return list(_outn(self.method + '_dense', self.n, self.state, _real(t, 't')))
 
-    def event(self, g, t_after, direction=0):
+    def interval(self):
+        """The last accepted step (t_start, t_end) (wheelset_*_interval, since
+        1.1); before any step both are the current t."""
+        a = ctypes.c_double()
+        b = ctypes.c_double()
+        _call(self.method + '_interval', self.state, ctypes.byref(a), ctypes.byref(b))
+        return a.value, b.value
+
+    def event(self, g, t_after=float('-inf'), direction=0):
         """First root of g(t, y) in (t_after, end of the last step]:
-        (t_root, y_root), or None.  direction > 0 rising, < 0 falling, 0 both
-        (an integer in the range of a C int)."""
-        if not callable(g):
-            raise TypeError('g must be callable, not %s' % type(g).__name__)
+        (t_root, y_root), or None.  t_after = -inf (the default): from the start
+        of the last step.  direction > 0 rising, < 0 falling, 0 both (an
+        integer in the range of a C int)."""
+        ev = _Event(g, self.n)
         t_after = _real(t_after, 't_after')
         direction = _int(direction, 'direction', _INT_MIN, _INT_MAX)
-        err = []
-
-        def trampoline(t, y, out, user):
-            try:
-                v = g(t, y[:self.n])
-                out[0] = v if type(v) is float else _real(v, 'g(t, y)')
-                return 0
-            except BaseException as e:
-                err.append(e)
-                return -1
-        cg = _EVENT(trampoline)
         found = ctypes.c_int()
         t_root = ctypes.c_double()
         y_root = (ctypes.c_double * self.n)()
-        rc = _fn(self.method + '_event')(self.state, cg, None, direction, t_after,
+        rc = _fn(self.method + '_event')(self.state, ev.cfunc, None, direction, t_after,
                                          ctypes.byref(found), ctypes.byref(t_root), y_root)
         if rc != OK:
-            if err:
-                raise err[0] from _ERRORS.get(rc, WheelsetError)(rc, 'wheelset_' + self.method
+            if ev.error is not None:
+                raise ev.error from _ERRORS.get(rc, WheelsetError)(rc, 'wheelset_' + self.method
                                                                  + '_event')
             _raise(rc, 'wheelset_' + self.method + '_event')
         return (t_root.value, list(y_root)) if found.value else None

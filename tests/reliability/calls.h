@@ -65,6 +65,14 @@ static int rel_Y(const rel_input *in, double *o)
     q[0] = 0.3; q[1] = 0.7; q[2] = in->psi; q[3] = in->theta;
     return wheelset_field_Y(&in->m, q, o);
 }
+static int rel_jac_X(const rel_input *in, double *o) { return wheelset_jacobian_X(&in->m, in->psi, in->theta, o); }
+static int rel_jac_Z(const rel_input *in, double *o) { return wheelset_jacobian_Z(&in->m, in->psi, in->theta, o); }
+static int rel_jac_Y(const rel_input *in, double *o)
+{
+    double q[4];
+    q[0] = 0.3; q[1] = 0.7; q[2] = in->psi; q[3] = in->theta;
+    return wheelset_jacobian_Y(&in->m, q, o);
+}
 static int rel_rhs_X(const rel_input *in, double *o)
 {
     double y[2];
@@ -190,7 +198,36 @@ static int rel_g_psi(double t, const double *y, double *g, void *user)
     *g = y[0];
     return 0;
 }
-/* init, 40 steps with dense output at the midpoint and events psi = 0, get */
+/* the _until drivers: from (A, 0) until psi crosses zero (T/4), 4 times */
+typedef int (*rel_until_fn)(wheelset_rhs, void *, size_t, double *, double, double *,
+                            const wheelset_rk45_opts *, wheelset_event, void *, int, double *,
+                            wheelset_rk45_stats *);
+static int rel_until(const rel_input *in, double *o, rel_until_fn until, size_t wlen)
+{
+    double y[2], work[128], t = 0.0;
+    wheelset_rk45_opts op;
+    wheelset_rk45_stats st;
+    int rc = WHEELSET_EVENT, k;
+    if (wlen > 128)
+        return -100;
+    memset(&op, 0, sizeof op);
+    op.size = sizeof op;
+    op.rtol = 1e-9;
+    op.atol = 1e-12;
+    st.size = sizeof st;
+    y[0] = in->A; y[1] = 0.0;
+    for (k = 0; k < 4 && rc == WHEELSET_EVENT; k++) {
+        rc = until(wheelset_rhs_X, (void *)(uintptr_t)&in->m, 2, &t, 50.0, y, &op, rel_g_psi,
+                   NULL, 0, work, &st);
+        o[3 * k] = t; o[3 * k + 1] = y[0]; o[3 * k + 2] = y[1];
+    }
+    o[12] = rel_z2d(st.nfev); o[13] = rel_z2d(st.naccept); o[14] = st.h_last;
+    return rc == WHEELSET_EVENT ? WHEELSET_OK : rc; /* stopping at the roots is success */
+}
+static int rel_rk45_until(const rel_input *in, double *o) { return rel_until(in, o, wheelset_rk45_until, wheelset_rk45_work_len(2)); }
+static int rel_dop853_until(const rel_input *in, double *o) { return rel_until(in, o, wheelset_dop853_until, wheelset_dop853_work_len(2)); }
+/* init, 40 steps with dense output at the midpoint and events psi = 0, get,
+ * the last step's interval */
 typedef struct rel_stepper {
     size_t (*work_len)(size_t);
     int (*init)(wheelset_rhs, void *, size_t, double, const double *, double,
@@ -199,13 +236,16 @@ typedef struct rel_stepper {
     int (*get)(const double *, double *, double *, wheelset_rk45_stats *);
     int (*dense)(const double *, double, double *);
     int (*event)(double *, wheelset_event, void *, int, double, int *, double *, double *);
+    int (*interval)(const double *, double *, double *);
 } rel_stepper;
 static const rel_stepper rel_rk45_stepper = { wheelset_rk45_work_len, wheelset_rk45_init,
                                               wheelset_rk45_step, wheelset_rk45_get,
-                                              wheelset_rk45_dense, wheelset_rk45_event };
+                                              wheelset_rk45_dense, wheelset_rk45_event,
+                                              wheelset_rk45_interval };
 static const rel_stepper rel_dop853_stepper = { wheelset_dop853_work_len, wheelset_dop853_init,
                                                 wheelset_dop853_step, wheelset_dop853_get,
-                                                wheelset_dop853_dense, wheelset_dop853_event };
+                                                wheelset_dop853_dense, wheelset_dop853_event,
+                                                wheelset_dop853_interval };
 static int rel_stepping(const rel_input *in, double *o, const rel_stepper *M)
 {
     double y[2], state[128], t;
@@ -246,6 +286,8 @@ static int rel_stepping(const rel_input *in, double *o, const rel_stepper *M)
         o[3] = rel_z2d(st.nfev); o[4] = rel_z2d(st.naccept); o[5] = st.h_last;
         o[8] = (double)k;
     }
+    if (rc == WHEELSET_OK)
+        rc = M->interval(state, &o[9], &o[28]);
     return rc;
 }
 static int rel_rk45_stepping(const rel_input *in, double *o) { return rel_stepping(in, o, &rel_rk45_stepper); }
@@ -253,6 +295,8 @@ static int rel_dop853_stepping(const rel_input *in, double *o) { return rel_step
 static int rel_invariant(const rel_input *in, double *o) { return wheelset_invariant(&in->m, in->psi, in->theta, o); }
 static int rel_period(const rel_input *in, double *o) { return wheelset_period(&in->m, in->A, o); }
 static int rel_wavelength(const rel_input *in, double *o) { return wheelset_wavelength(&in->g, in->A, o); }
+static int rel_period_sens(const rel_input *in, double *o) { return wheelset_period_sens(&in->m, in->A, o, o + 1); }
+static int rel_wavelength_sens(const rel_input *in, double *o) { return wheelset_wavelength_sens(&in->g, in->A, o, o + 1); }
 static int rel_max_amplitude(const rel_input *in, double *o) { return wheelset_max_amplitude(&in->m, o); }
 static int rel_eq_conicity(const rel_input *in, double *o) { return wheelset_equivalent_conicity(&in->g, o); }
 static int rel_kin_conicity(const rel_input *in, double *o) { return wheelset_kinematic_conicity(&in->g, in->A, o); }
@@ -265,6 +309,9 @@ static const rel_call rel_calls[] = {
     { "wheelset_field_X", rel_X },
     { "wheelset_field_Z", rel_Z },
     { "wheelset_field_Y", rel_Y },
+    { "wheelset_jacobian_X", rel_jac_X },
+    { "wheelset_jacobian_Z", rel_jac_Z },
+    { "wheelset_jacobian_Y", rel_jac_Y },
     { "wheelset_rhs_X", rel_rhs_X },
     { "wheelset_rhs_Z", rel_rhs_Z },
     { "wheelset_rhs_Y", rel_rhs_Y },
@@ -289,12 +336,16 @@ static const rel_call rel_calls[] = {
     { "wheelset_rk4_step", rel_rk4_step },
     { "wheelset_rk4", rel_rk4 },
     { "wheelset_rk45", rel_rk45 },
-    { "wheelset_rk45_init/step/dense/event/get", rel_rk45_stepping },
+    { "wheelset_rk45_init/step/dense/event/get/interval", rel_rk45_stepping },
     { "wheelset_dop853", rel_dop853 },
-    { "wheelset_dop853_init/step/dense/event/get", rel_dop853_stepping },
+    { "wheelset_dop853_init/step/dense/event/get/interval", rel_dop853_stepping },
+    { "wheelset_rk45_until", rel_rk45_until },
+    { "wheelset_dop853_until", rel_dop853_until },
     { "wheelset_invariant", rel_invariant },
     { "wheelset_period", rel_period },
     { "wheelset_wavelength", rel_wavelength },
+    { "wheelset_period_sens", rel_period_sens },
+    { "wheelset_wavelength_sens", rel_wavelength_sens },
     { "wheelset_max_amplitude", rel_max_amplitude },
     { "wheelset_equivalent_conicity", rel_eq_conicity },
     { "wheelset_kinematic_conicity", rel_kin_conicity },
