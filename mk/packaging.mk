@@ -3,7 +3,10 @@
 #   make map              add new header functions to src/wheelset.map (newest node)
 #   make check-symbols    header = version script = exports (part of `make`)
 #   make check-imports    the shared library needs libm only
-#   make check-man        every header function has a man page; mandoc -Tlint clean
+#   make check-man        every header function has a man page; mandoc -Tlint clean;
+#                         the code of every EXAMPLES section compiles and runs;
+#                         every number of a page's text is in the header's text
+#                         of its functions (scripts/check-man-text.py)
 #   make check-abi        abidiff against the committed baseline abi/libwheelset.abi
 #   make abi-baseline     regenerate the baseline on purpose (a release; add an
 #                         "ABI:" line to CHANGELOG.md)
@@ -55,10 +58,11 @@ ws_need = if ! command -v $(1) >/dev/null 2>&1; then \
         check-amalgamation check-python check-changelog cross armhf packaging-check
 
 ifeq ($(strip $(CFLAGS_EXTRA)$(LDFLAGS_EXTRA)),)
-CHECK_EXTRA += check-imports check-man check-abi check-gates check-install check-amalgamation \
-               check-python check-changelog
+CHECK_EXTRA += check-imports check-abi check-python check-changelog
+CHECK_ALL_EXTRA += check-man check-gates check-install check-amalgamation
 else
-CHECK_EXTRA += check-man check-changelog
+CHECK_EXTRA += check-changelog
+CHECK_ALL_EXTRA += check-man
 endif
 
 packaging-check: export WHEELSET_AMALG_SUITE = 1
@@ -73,8 +77,13 @@ check-imports: $(BUILD)/$(SONAME)
 	@READELF="$(READELF)" sh scripts/check-imports.sh $(SHARED) "$$($(CC) -print-file-name=libm.so.6)"
 
 # ---------------------------------------------------------------- man pages
-check-man:
+# the code of every EXAMPLES section: compiled (C99, the test programs'
+# flags), linked with libwheelset.a and run (scripts/check-man-examples.sh)
+check-man: $(STATIC)
 	@sh scripts/check-man.sh include/wheelset.h $(MAN_PAGES)
+	@$(PYTHON) scripts/check-man-text.py include/wheelset.h $(MAN_PAGES)
+	@CC="$(CC)" EX_CFLAGS="$(TEST_CFLAGS)" EX_LIBS="$(STATIC) -lm $(LDFLAGS_EXTRA)" \
+	    sh scripts/check-man-examples.sh $(BUILD)/man-examples $(MAN_PAGES)
 	@$(call ws_need,$(MANDOC),mandoc,check-man); \
 	    $(MANDOC) -Tlint -Wwarning $(MAN_PAGES) || { echo "check-man: FAILED: mandoc -Tlint -Wwarning" >&2; exit 1; }; \
 	    echo "check-man: mandoc -Tlint -Wwarning: $(words $(MAN_PAGES)) pages clean"
@@ -109,7 +118,8 @@ check-gates: all
 # ------------------------------------------------------------------ install
 check-install: all
 	@$(call ws_need,$(PKG_CONFIG),pkg-config,check-install); \
-	    MAKE="$(MAKE)" CC="$(CC)" BUILD="$(BUILD)" PKG_CONFIG="$(PKG_CONFIG)" sh tests/packaging/install.sh
+	    MAKE="$(MAKE)" CC="$(CC)" CXX="$(CXX)" BUILD="$(BUILD)" PKG_CONFIG="$(PKG_CONFIG)" PYTHON="$(PYTHON)" \
+	    sh tests/packaging/install.sh
 
 # ------------------------------------------------------------- amalgamation
 amalgamation: $(AMALG_DIR)/wheelset.c $(AMALG_DIR)/wheelset.h

@@ -3,7 +3,8 @@
 # a deliberately broken copy of its input and must reject it.
 #   check-symbols: a map without one function, a header with one more;
 #   check-man: a function without a page, a prototype that differs, codes
-#   that differ from the header's; documented-codes.sh: a function without
+#   that differ from the header's, an EXAMPLES section that does not compile
+#   or exits non-zero, a page without one; documented-codes.sh: a function without
 #   an Error codes line;
 #   check-changelog: a release section without an ABI: line;
 #   check-abi (when abidiff is installed): a frozen struct that grew.
@@ -52,6 +53,27 @@ sed '/^\.It Fn wheelset_saddles$/{n;s/^\.Er .*/.Er WHEELSET_EINVAL , WHEELSET_ED
 if cmp -s man/man3/wheelset_saddles.3 "$tmp/man/wheelset_saddles.3"; then echo "check-gates: FAILED: codes list not changed" >&2; exit 1; fi
 must_fail "a page whose codes differ from the header's" sh scripts/check-man.sh include/wheelset.h "$tmp"/man/*.3
 
+# check-man's EXAMPLES (scripts/check-man-examples.sh): an example that does
+# not compile, one that exits non-zero, a page without EXAMPLES
+cp man/man3/*.3 "$tmp/man/"
+sed 's/^if (count == 2)$/if (count == two)/' man/man3/wheelset_saddles.3 > "$tmp/man/wheelset_saddles.3"
+if cmp -s man/man3/wheelset_saddles.3 "$tmp/man/wheelset_saddles.3"; then echo "check-gates: FAILED: saddles example not changed" >&2; exit 1; fi
+must_fail "an EXAMPLES section that does not compile" env CC="$CC" EX_LIBS="$BUILD/libwheelset.a -lm" \
+    sh scripts/check-man-examples.sh "$tmp/ex" "$tmp/man/wheelset_saddles.3"
+sed 's/^if (count == 2)$/if (count == 2 || count == 0) return 3;\n&/' man/man3/wheelset_saddles.3 > "$tmp/man/wheelset_saddles.3"
+must_fail "an EXAMPLES section that exits non-zero" env CC="$CC" EX_LIBS="$BUILD/libwheelset.a -lm" \
+    sh scripts/check-man-examples.sh "$tmp/ex" "$tmp/man/wheelset_saddles.3"
+sed '/^\.Sh EXAMPLES/,/^\.Ed/d' man/man3/wheelset_saddles.3 > "$tmp/man/wheelset_saddles.3"
+must_fail "a page without EXAMPLES" env CC="$CC" EX_LIBS="$BUILD/libwheelset.a -lm" \
+    sh scripts/check-man-examples.sh "$tmp/ex" "$tmp/man/wheelset_saddles.3"
+
+# check-man's text against the header (scripts/check-man-text.py): the
+# DOP853 page with the step-ratio bounds that drifted in 1.0 (1/6 ... 3)
+cp man/man3/*.3 "$tmp/man/"
+sed 's|1/3 <= h_new/h <= 6|1/6 <= h_new/h <= 3|' man/man3/wheelset_dop853.3 > "$tmp/man/wheelset_dop853.3"
+if cmp -s man/man3/wheelset_dop853.3 "$tmp/man/wheelset_dop853.3"; then echo "check-gates: FAILED: dop853 page not changed" >&2; exit 1; fi
+must_fail "a page whose numbers differ from the header's" ${PYTHON:-python3} scripts/check-man-text.py include/wheelset.h "$tmp/man/wheelset_dop853.3"
+
 printf '# Changelog\n\n## [1.1.0]\n\n### Added\n- something\n' > "$tmp/CHANGELOG.md"
 must_fail "a release without an ABI: line" sh scripts/check-changelog.sh "$tmp/CHANGELOG.md"
 
@@ -67,4 +89,4 @@ if command -v "$ABIDIFF" >/dev/null 2>&1; then
         --suppressions abi/libwheelset.abignore abi/libwheelset.abi "$tmp/libwheelset.so"
     abi="and check-abi rejects a grown wheelset_model"
 fi
-echo "check-gates: $n broken inputs rejected: check-symbols (map, header), check-man (page, prototype, codes), documented-codes.sh, check-changelog, $abi"
+echo "check-gates: $n broken inputs rejected: check-symbols (map, header), check-man (page, prototype, codes, examples, numbers), documented-codes.sh, check-changelog, $abi"

@@ -5,8 +5,10 @@
 # with `pkg-config --cflags --libs wheelset` against the shared library and
 # with --static against the static one, run both, check that the shared
 # consumer loaded libwheelset.so.1 from DESTDIR, then make uninstall and find
-# nothing left.
-# Env: MAKE, CC, BUILD, PKG_CONFIG.
+# nothing left.  With a C++ compiler, examples/consumer.cpp (C++17) is built
+# the same way against the shared library and its output compared with
+# examples/consumer.expected.
+# Env: MAKE, CC, CXX, BUILD, PKG_CONFIG, PYTHON.
 set -e
 MAKE=${MAKE:-make}
 CC=${CC:-cc}
@@ -107,6 +109,22 @@ else
         -o "$root/consumer-static" || die "static consumer does not link"
     out2=$("$root/consumer-static") || die "static consumer failed"
     say "static consumer (libwheelset.a, dynamic libc): $out2"
+fi
+
+# the C++17 example (examples/consumer.cpp) through the installed wheelset.pc
+CXX=${CXX:-c++}
+if command -v "$CXX" >/dev/null 2>&1; then
+    # shellcheck disable=SC2086
+    "$CXX" -std=c++17 -Wall -Wextra -Wpedantic -Werror $cflags examples/consumer.cpp $libs -o "$root/consumer-cxx" \
+        || die "examples/consumer.cpp does not build against the installed copy"
+    LD_LIBRARY_PATH="$dest$libdir" "$root/consumer-cxx" > "$root/consumer-cxx.out" || die "C++ consumer failed"
+    if command -v "${PYTHON:-python3}" >/dev/null 2>&1; then
+        "${PYTHON:-python3}" scripts/numdiff.py 1e-9 examples/consumer.expected "$root/consumer-cxx.out" > /dev/null \
+            || die "C++ consumer: output differs from examples/consumer.expected"
+    fi
+    say "C++17 consumer (examples/consumer.cpp, $CXX, pkg-config --cflags --libs): $(head -n 1 "$root/consumer-cxx.out")"
+else
+    say "C++17 consumer skipped: no $CXX"
 fi
 
 $MAKE --no-print-directory -s $vars uninstall > "$root/uninstall.log" 2>&1 || { cat "$root/uninstall.log" >&2; die "make uninstall"; }
