@@ -3,6 +3,7 @@
 #                   (+ build/pkgconfig/wheelset.pc); fails when the header,
 #                   src/wheelset.map and the exported symbols disagree
 #   make demo       build and run the hunting analysis of a standard wheelset
+#                   (`build/wheelset analyze`, tools/report.c)
 #   make check      build, run the unit tests and the quick gates (installs cmocka if needed)
 #   make check-all  the whole test suite: make check and the slow gates
 #   make install / make uninstall   (PREFIX, DESTDIR, LIBDIR, INCLUDEDIR, MANDIR, PKGCONFIGDIR;
@@ -58,7 +59,9 @@ ORACLE_SRC  := $(wildcard tests/oracle/*.c)
 ORACLE_OBJ  := $(patsubst tests/oracle/%.c,$(BUILD)/tests/oracle/%.o,$(ORACLE_SRC))
 TEST_CFLAGS := $(CSTD) -O2 -g -ffp-contract=off $(WARN) $(CFLAGS_EXTRA)
 
-DEMO := $(BUILD)/examples/demo
+# The command-line tool wheelset(1), part of `all` (install needs it);
+# `make demo` runs its report for the standard wheelset.
+WHEELSET_TOOL := $(BUILD)/wheelset
 
 # Installation directories (GNU conventions; DESTDIR is prepended on install).
 PREFIX       ?= /usr/local
@@ -70,7 +73,7 @@ PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 MAN_PAGES    := $(wildcard man/man3/*.3)
 
 .PHONY: all demo check check-header check-symbols install uninstall clean FORCE
-all: $(STATIC) $(BUILD)/$(SONAME) $(PCFILE) check-symbols
+all: $(STATIC) $(BUILD)/$(SONAME) $(PCFILE) $(WHEELSET_TOOL) check-symbols
 
 $(BUILD)/obj/static/%.o: src/%.c include/wheelset.h $(LIB_HDR)
 	@mkdir -p $(dir $@)
@@ -115,8 +118,14 @@ $(BUILD)/examples/%: examples/%.c $(STATIC) include/wheelset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) $(TEST_CFLAGS) $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
 
-demo: $(DEMO)
-	$(DEMO)
+$(WHEELSET_TOOL): tools/wheelset.c tools/report.c tools/report.h $(STATIC) include/wheelset.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CPPFLAGS) -Itools $(TEST_CFLAGS) tools/wheelset.c tools/report.c $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
+
+# the hunting report of the standard wheelset (R = 0.46 m, 1:40, r = 0.3 m,
+# d = 0.75 m, v = 30 m/s): the tool's, tools/report.c
+demo: $(WHEELSET_TOOL)
+	$(WHEELSET_TOOL) analyze
 
 $(BUILD)/tests/oracle/%.o: tests/oracle/%.c tests/oracle/*.h
 	@mkdir -p $(dir $@)

@@ -23,13 +23,14 @@
 # digits), while any real change of a result moves far more than 1e-9.  Words
 # must match exactly.
 # EXAMPLES_UNCHECKED: examples/*.c outside the scheme (they have their own
-# targets: demo, figures, sweep; svg.c is a part of figures).
+# targets: figures, sweep; svg.c is a part of figures).  demo.c, the API
+# tour, is in it (make demo itself runs the tool's report).
 # With CFLAGS_EXTRA/LDFLAGS_EXTRA (sanitizer, coverage builds) only the C
 # examples run, built with those flags.
 # Knobs: CXX, PKG_CONFIG, PYTHON, NM, M4_CC (mk/packaging.mk).
 
 EXAMPLES_TOL       := 1e-9
-EXAMPLES_UNCHECKED := demo figures sweep svg
+EXAMPLES_UNCHECKED := figures sweep svg
 
 .PHONY: check-examples
 CHECK_EXTRA += check-examples

@@ -17,18 +17,11 @@
 #                             as headless Chromium renders it
 #                             (scripts/check-figure-text.py; in .ci/web.sh)
 #
-# Plain `make` builds the tool $(BUILD)/wheelset (added to `all` below).
+# The tool $(BUILD)/wheelset itself is built by the Makefile (`all`).
 
-WHEELSET_TOOL := $(BUILD)/wheelset
 FIGURES_BIN   := $(BUILD)/examples/figures
 FIGURES_DIR   ?= docs/figures
 XMLLINT       ?= xmllint
-
-all: $(WHEELSET_TOOL)
-
-$(WHEELSET_TOOL): tools/wheelset.c $(STATIC) include/wheelset.h
-	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(TEST_CFLAGS) $< $(STATIC) -lm $(LDFLAGS_EXTRA) -o $@
 
 # An explicit rule: figures has a second source (the SVG writer), which the
 # Makefile's one-file pattern rule for examples does not know.

@@ -13,12 +13,12 @@
 #   make check-install    install into a temporary DESTDIR, build and run a
 #                         pkg-config consumer (shared and static), uninstall
 #   make amalgamation     build/amalgamation/wheelset.c + wheelset.h
-#   make check-amalgamation  compile it alone and run the demo on it
+#   make check-amalgamation  compile it alone and run the report of make demo on it
 #   make check-python     the ctypes binding's tests against $(BUILD)/libwheelset.so.1
 #   make check-changelog  every release section of CHANGELOG.md has an "ABI:" line
 #   make check-gates      the checks above reject deliberately broken inputs
 #   make cross            Cortex-M4 objects (arm-none-eabi-gcc): .text sizes, libm only
-#   make armhf            armhf build; its demo under qemu-arm matches the native one
+#   make armhf            armhf build; its `wheelset analyze` (make demo) under qemu-arm matches the native one
 #   make packaging-check  all of the above, and check-cmake, check-python-install
 #                         (mk/install.mk), check-debian (mk/dist.mk); what
 #                         .ci/packaging.sh runs, before make distcheck and
@@ -132,7 +132,7 @@ $(AMALG_DIR)/wheelset.h: include/wheelset.h
 	@mkdir -p $(dir $@)
 	cp include/wheelset.h $@
 
-check-amalgamation: amalgamation $(DEMO)
+check-amalgamation: amalgamation $(WHEELSET_TOOL)
 	@CC="$(CC)" BUILD="$(BUILD)" PYTHON="$(PYTHON)" sh tests/packaging/amalgamation.sh
 
 # ------------------------------------------------------------------- python
@@ -155,15 +155,16 @@ cross:
 	    M4_CC="$(M4_CC)" M4_FLAGS="$(M4_FLAGS)" sh scripts/cross-report.sh $(M4_OBJ)
 
 # armhf (Cortex-A, hard float): the ordinary build with the cross compiler,
-# and the demo under qemu-arm against the native demo to 1e-12.
-armhf: $(DEMO)
+# and the report of make demo (wheelset analyze) under qemu-arm against the
+# native one to 1e-12.
+armhf: $(WHEELSET_TOOL)
 	@$(call ws_need,$(ARMHF_CC),gcc-arm-linux-gnueabihf libc6-dev-armhf-cross,armhf); \
 	    $(call ws_need,$(QEMU_ARM),qemu-user,armhf); \
 	    $(MAKE) --no-print-directory BUILD=$(ARMHF_BUILD) CC=$(ARMHF_CC) \
 	        AR=$(ARMHF_CC:-gcc=-ar) NM=$(ARMHF_CC:-gcc=-nm) READELF=$(ARMHF_CC:-gcc=-readelf) \
-	        all $(ARMHF_BUILD)/examples/demo > $(BUILD)/armhf.log 2>&1 || { cat $(BUILD)/armhf.log; exit 1; }; \
+	        all > $(BUILD)/armhf.log 2>&1 || { cat $(BUILD)/armhf.log; exit 1; }; \
 	    sed -n 's/^check-symbols:/armhf: check-symbols:/p' $(BUILD)/armhf.log; \
-	    $(DEMO) > $(ARMHF_BUILD)/demo.native && \
-	    $(QEMU_ARM) -L $(ARMHF_SYSROOT) $(ARMHF_BUILD)/examples/demo > $(ARMHF_BUILD)/demo.armhf && \
+	    $(WHEELSET_TOOL) analyze > $(ARMHF_BUILD)/demo.native && \
+	    $(QEMU_ARM) -L $(ARMHF_SYSROOT) $(ARMHF_BUILD)/wheelset analyze > $(ARMHF_BUILD)/demo.armhf && \
 	    $(PYTHON) scripts/numdiff.py 1e-12 $(ARMHF_BUILD)/demo.native $(ARMHF_BUILD)/demo.armhf && \
-	    echo "armhf: $(ARMHF_BUILD)/libwheelset.so.$(VERSION) ($$($(ARMHF_CC:-gcc=-readelf) -h $(ARMHF_BUILD)/libwheelset.so.$(VERSION) | sed -n 's/^ *Machine: *//p'), demo under $(QEMU_ARM) = native demo to 1e-12)"
+	    echo "armhf: $(ARMHF_BUILD)/libwheelset.so.$(VERSION) ($$($(ARMHF_CC:-gcc=-readelf) -h $(ARMHF_BUILD)/libwheelset.so.$(VERSION) | sed -n 's/^ *Machine: *//p'), wheelset analyze under $(QEMU_ARM) = native to 1e-12)"

@@ -1,6 +1,6 @@
 /* wheelset.c - command-line tool of libwheelset.
  *
- *   wheelset analyze [GEOMETRY]          hunting report (as make demo) for any geometry
+ *   wheelset analyze [GEOMETRY]          hunting report (tools/report.c; make demo runs it)
  *   wheelset orbit   [GEOMETRY] [...]    CSV of a trajectory and its contact quantities
  *   wheelset sweep   [GEOMETRY] [...]    CSV of the wavelength against the amplitude
  *   wheelset help [COMMAND], wheelset COMMAND --help, wheelset --version
@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "wheelset.h"
+#include "report.h"
 
 #define TWO_PI 6.283185307179586
 
@@ -225,124 +226,14 @@ static int cmd_analyze(int argc, char **argv)
     geom_opts go;
     wheelset_geometry g;
     wheelset_model m;
-    wheelset_cubic c;
-    double omega, omega_k, omega_l, A_max;
-    static const double amps_mrad[] = { 1.0, 2.0, 5.0, 10.0 };
-    static const double yaws_mrad[] = { 0.0, 5.0, 10.0, 20.0, 50.0, 100.0 };
-    static const double exact_mrad[] = { 1.0, 2.0, 5.0, 10.0, 20.0 };
-    size_t i;
+    const char *what = "report";
     int rc;
 
     geom_defaults(&go, o);
     parse_options(argc, argv, o, N_GEOM, help_analyze);
     geom_make(&go, o, &g, &m);
-    if ((rc = wheelset_omega(&m, &omega)) != WHEELSET_OK) lib_error("omega", rc);
-    if ((rc = wheelset_omega_klingel(&g, &omega_k)) != WHEELSET_OK) lib_error("Klingel", rc);
-    if ((rc = wheelset_omega_lorant(&g, &omega_l)) != WHEELSET_OK) lib_error("Lorant", rc);
-    if ((rc = wheelset_cubic_coeffs(&m, &c)) != WHEELSET_OK) lib_error("cubic coefficients", rc);
-    if ((rc = wheelset_max_amplitude(&m, &A_max)) != WHEELSET_OK) lib_error("largest amplitude", rc);
-
-    printf("libwheelset %d.%d.%d - hunting of a rigid wheelset rolling without slip\n\n",
-           wheelset_version() / 10000, wheelset_version() / 100 % 100, wheelset_version() % 100);
-    printf("Geometry\n");
-    printf("  wheel base radius      R     = %.4f m\n", g.R);
-    printf("  conicity               h     = tan(alpha) = %.6f (1:%.2f)\n", m.h, 1.0 / m.h);
-    printf("  rail-head radius       r     = %.4f m\n", g.r);
-    printf("  half rail distance     d     = %.4f m\n", g.d);
-    printf("  speed                  v     = %.2f m/s (%.1f km/h)\n\n", g.v, g.v * 3.6);
-    printf("Dimensionless model (2.3.27), (2.3.64)\n");
-    printf("  k = R/(d h)                  = %.10f\n", m.k);
-    printf("  l = r h/(d sqrt(1+h^2))      = %.10f\n", m.l);
-    printf("  V = v h/d                    = %.10f 1/s\n\n", m.V);
-    printf("Linear hunting (3.1.19)\n");
-    printf("  omega                        = %.10f rad/s = %.10f Hz\n", omega, omega / TWO_PI);
-    if (omega > 0.0) {
-        printf("  kinematic wavelength 2 pi v/omega = %.6f m\n", TWO_PI * fabs(g.v) / omega);
-        printf("  Lorant (1.2.3)               = %.10f rad/s (model - Lorant: %.2e %%)\n", omega_l,
-               100.0 * (omega - omega_l) / omega_l);
-        printf("  Klingel (1.2.2)              = %.10f rad/s, wavelength %.6f m\n", omega_k,
-               TWO_PI * fabs(g.v) / omega_k);
-        printf("  Klingel vs model             = %+.4f %% (Klingel ignores d/d-hat)\n\n",
-               100.0 * (omega_k - omega) / omega);
-    } else {
-        printf("  (v = 0: no motion, no frequency)\n\n");
-    }
-    printf("Third-order oscillator psi'' + omega^2 psi + mu psi^3 + nu psi psi'^2 = 0 (3.2.17)\n");
-    printf("  omega^2                      = %.10f 1/s^2\n", c.omega2);
-    if (c.omega2 > 0.0)
-        printf("  mu                           = %.10f 1/s^2 (mu/omega^2 = %.10f; thesis' printed field: -7/6 for small h)\n",
-               c.mu, c.mu / c.omega2);
-    else
-        printf("  mu                           = %.10f 1/s^2\n", c.mu);
-    printf("  nu                           = %.10f (thesis' printed field: -3 for small h)\n\n", c.nu);
-    printf("Amplitude-dependent frequency, first-order perturbation (3.3.105)\n");
-    printf("  %10s  %16s  %12s  %14s\n", "A [mrad]", "beta [rad/s]", "beta [Hz]", "beta/omega - 1");
-    for (i = 0; i < sizeof amps_mrad / sizeof amps_mrad[0]; i++) {
-        double beta, A = amps_mrad[i] * 1e-3;
-        printf("  %10.1f  ", amps_mrad[i]);
-        if (wheelset_beta(&c, A, &beta) == WHEELSET_OK)
-            printf("%16.10f  %12.8f  %+14.6e\n", beta, beta / TWO_PI, beta / omega - 1.0);
-        else
-            printf("%16s  %12s  %14s\n", "(undefined)", "-", "-");
-    }
-    printf("\nPhysical region (apex (3.1.6) and base-circle (3.1.8) conditions)\n");
-    printf("  %10s  %18s  %18s  %18s\n", "yaw [mrad]", "apex |theta| <", "base |theta| <", "largest pitch");
-    for (i = 0; i < sizeof yaws_mrad / sizeof yaws_mrad[0]; i++) {
-        double psi = yaws_mrad[i] * 1e-3, ta = HUGE_VAL, tb = HUGE_VAL, tmax;
-        int ra = wheelset_apex_curve(&m, psi, 1, &ta);
-        int rb = wheelset_base_curve(&m, psi, 1, &tb);
-        tmax = ta < tb ? ta : tb;
-        printf("  %10.1f  ", yaws_mrad[i]);
-        if (ra == WHEELSET_OK) printf("%13.6f mrad  ", ta * 1e3); else printf("%18s  ", "(no limit)");
-        if (rb == WHEELSET_OK) printf("%13.6f mrad  ", tb * 1e3); else printf("%18s  ", "(no limit)");
-        if (tmax < HUGE_VAL) printf("%13.6f mrad\n", tmax * 1e3); else printf("%18s\n", "-");
-    }
-    printf("  (for small h the pitch is limited to about h (1 - l) = %.6f mrad)\n", m.h * (1.0 - m.l) * 1e3);
-
-    printf("\nExact hunting (beyond the thesis: the first integral of docs/ERRATA.md)\n");
-    printf("  largest closed physical amplitude A_max = %.6f mrad\n", A_max * 1e3);
-    {
-        double ge, gk0;
-        if (wheelset_equivalent_conicity(&g, &ge) == WHEELSET_OK)
-            printf("  equivalent conicity (rolling-radius difference / 2y at zero yaw) = %.8f\n", ge);
-        if (wheelset_kinematic_conicity(&g, 0.0, &gk0) == WHEELSET_OK)
-            printf("  kinematic conicity at A -> 0 (4 pi^2 R-hat d-hat / lambda^2)     = %.8f\n", gk0);
-    }
-    {
-        /* wheelset_wavelength_sens: d lambda/d alpha and d lambda/d R; a 1 %
-         * change of the conicity h = tan alpha is d alpha = 0.01 h/(1 + h^2) */
-        static const double sens_mrad[] = { 0.0, 10.0 };
-        size_t j;
-        for (j = 0; j < sizeof sens_mrad / sizeof sens_mrad[0]; j++) {
-            double A = sens_mrad[j] * 1e-3, lam, dl[6];
-            if (A > A_max || wheelset_wavelength_sens(&g, A, &lam, dl) != WHEELSET_OK)
-                continue;
-            printf("  at A = %4.1f mrad: lambda changes by %+.6f m per 1%% of conicity, %+.6f m per 1%% of R\n",
-                   sens_mrad[j], 0.01 * m.h / (1.0 + m.h * m.h) * dl[2], 0.01 * g.R * dl[1]);
-        }
-    }
-    printf("  %10s  %14s  %14s  %14s  %12s  %12s  %12s\n", "A [mrad]", "lambda [m]", "2pi/T [rad/s]",
-           "beta [rad/s]", "beta err [%]", "omega err [%]", "gamma_kin");
-    for (i = 0; i <= sizeof exact_mrad / sizeof exact_mrad[0]; i++) {
-        int last = i == sizeof exact_mrad / sizeof exact_mrad[0];
-        double A = last ? A_max : exact_mrad[i] * 1e-3, T, lambda, beta, w, gk;
-        if (!last && A > A_max) continue;
-        printf("  %10.4f  ", A * 1e3);
-        if (wheelset_wavelength(&g, A, &lambda) == WHEELSET_OK) printf("%14.8f  ", lambda);
-        else printf("%14s  ", "-");
-        if (wheelset_period(&m, A, &T) != WHEELSET_OK) {
-            printf("%14s  %14s  %12s  %12s  ", "-", "-", "-", "-");
-        } else {
-            w = TWO_PI / T;
-            printf("%14.10f  ", w);
-            if (wheelset_beta(&c, A, &beta) == WHEELSET_OK) printf("%14.10f  %+12.3e  ", beta, 100.0 * (beta - w) / w);
-            else printf("%14s  %12s  ", "(undefined)", "-");
-            printf("%+12.3e  ", 100.0 * (omega - w) / w);
-        }
-        if (wheelset_kinematic_conicity(&g, A, &gk) == WHEELSET_OK) printf("%12.8f", gk);
-        else printf("%12s", "-");
-        printf("%s\n", last ? "  (A_max)" : "");
-    }
+    rc = ws_report_analyze(stdout, &g, &what); /* tools/report.c, also make demo's */
+    if (rc != WHEELSET_OK) lib_error(what, rc);
     return 0;
 }
 

@@ -1,7 +1,8 @@
 #!/bin/sh
 # amalgamation.sh - the single-file build: build/amalgamation/wheelset.c
-# compiles alone (C99, the library's warnings, -Werror), the demo built on it
-# alone prints the same numbers as the demo built on libwheelset.a, every
+# compiles alone (C99, the library's warnings, -Werror), the tool built on it
+# alone prints the same report (`wheelset analyze`, make demo's) as the tool
+# built on libwheelset.a, every
 # test program passes when linked with it instead of the library (with
 # WHEELSET_AMALG_SUITE=1), and with
 # WHEELSET_API defined as static an including file gets no global symbol.
@@ -19,9 +20,9 @@ warn="-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror"
 
 echo "check-amalgamation: $CC -std=c99 $warn -c $dir/wheelset.c"
 "$CC" -std=c99 -O2 -ffp-contract=off $warn -I"$dir" -c "$dir/wheelset.c" -o "$work/wheelset.o"
-"$CC" -std=c99 -O2 -ffp-contract=off $warn -I"$dir" examples/demo.c "$dir/wheelset.c" -lm -o "$work/demo"
-"$work/demo" > "$work/demo.amalgamation"
-"$BUILD/examples/demo" > "$work/demo.library"
+"$CC" -std=c99 -O2 -ffp-contract=off $warn -I"$dir" -Itools tools/wheelset.c tools/report.c "$dir/wheelset.c" -lm -o "$work/wheelset"
+"$work/wheelset" analyze > "$work/demo.amalgamation"
+"$BUILD/wheelset" analyze > "$work/demo.library"
 if command -v "$PYTHON" >/dev/null 2>&1; then
     "$PYTHON" scripts/numdiff.py 1e-12 "$work/demo.library" "$work/demo.amalgamation"
 else
@@ -57,4 +58,4 @@ else
     suite="; cmocka missing: the test suite was not run on it"
 fi
 funcs=$(nm -g --defined-only "$work/wheelset.o" | grep -c ' T wheelset_')
-echo "check-amalgamation: $dir/wheelset.c ($(wc -l < "$dir/wheelset.c" | tr -d ' ') lines) compiles alone and defines $funcs API functions; its demo matches the library's$suite; WHEELSET_API=static leaves no global symbol"
+echo "check-amalgamation: $dir/wheelset.c ($(wc -l < "$dir/wheelset.c" | tr -d ' ') lines) compiles alone and defines $funcs API functions; wheelset analyze on it matches the library's$suite; WHEELSET_API=static leaves no global symbol"
