@@ -1558,6 +1558,23 @@ static inline void ws_ode_accept(double *s, size_t n, const ws_ode_try *tr, unsi
     s[H_HAVESTEP] = 1.0;
 }
 
+/* The part of the dense output both methods share (Hairer's rcont1..4 of
+ * DOPRI5 and DOP853): y, y_new - y, h k1 - (y_new - y) and
+ * (y_new - y) - h k_new - (h k1 - (y_new - y)), with k_new = f(t_new, y_new). */
+static inline void ws_ode_dense_hermite(double *r1, double *r2, double *r3, double *r4,
+                                        const double *y, const double *ynew, const double *k1,
+                                        const double *knew, double h, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        double ydiff = ynew[i] - y[i], bspl = h * k1[i] - ydiff;
+        r1[i] = y[i];
+        r2[i] = ydiff;
+        r3[i] = bspl;
+        r4[i] = ydiff - h * knew[i] - bspl;
+    }
+}
+
 /* Rejects the trial tr.  fac > 0: an error estimate above 1 asks for
  * h / min(fac, fac_hi); fac <= 0: f returned > 0 or a value was not
  * finite, h * shrink.  WHEELSET_ESTEP when the trial was at h_min or at
@@ -1776,19 +1793,95 @@ static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage,
     return f(ts, ws_ode_cvec(s, n, V_YS), ws_ode_vec(s, n, stage), user);
 }
 
+/* The new solution y + h sum b_j k_j (into ys) and Hairer's error of DOP853
+ * (the 5th- and 3rd-order estimates, HNW I, II.10); *bad = 1 when the new
+ * solution or the error is not finite. */
+static double dop_solution_err(double *s, size_t n, double h, double ah, int *bad)
+{
+    const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, 1);
+    const double *k9 = ws_ode_cvec(s, n, 9), *k12 = ws_ode_cvec(s, n, 12);
+    double *ys = ws_ode_vec(s, n, V_YS);
+    const double rtol = s[H_RTOL], atol = s[H_ATOL];
+    const row *b = &A[13];
+    double err5 = 0.0, err3 = 0.0, deno, err;
+    size_t i;
+    int m;
+    for (i = 0; i < n; i++) {
+        double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
+#pragma GCC unroll 8
+        for (m = 0; m < 8; m++) {
+            sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
+            e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
+        }
+        e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
+        ynew = y[i] + h * sb;
+        if (!ws_finite(ynew))
+            *bad = 1;
+        ay = fabs(y[i]);
+        an = fabs(ynew);
+        sk = atol + rtol * (ay > an ? ay : an);
+        err5 += (e5 / sk) * (e5 / sk);
+        err3 += (e3 / sk) * (e3 / sk);
+        ys[i] = ynew;
+    }
+    deno = err5 + 0.01 * err3;
+    if (!(deno > 0.0))
+        deno = 1.0;
+    err = ah * err5 / sqrt((double)n * deno);
+    if (!ws_finite(err))
+        *bad = 1;
+    return err;
+}
+
+/* The dense output of the accepted step: rcont1..4 from y_new (in ys), then
+ * the three extra stages 14..16 and rcont5..8; ys is restored to y_new.
+ * Returns f's code; *bad = 1 when a coefficient is not finite. */
+static int dop_dense_coeffs(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
+                            double t_new, int *calls, int *bad)
+{
+    double *ys = ws_ode_vec(s, n, V_YS), *save = ws_ode_vec(s, n, V_SCR);
+    size_t i;
+    unsigned st;
+    int rc = 0;
+    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R), ws_ode_vec(s, n, V_R + 1), ws_ode_vec(s, n, V_R + 2),
+                         ws_ode_vec(s, n, V_R + 3), ws_ode_cvec(s, n, V_Y), ys, ws_ode_cvec(s, n, 1),
+                         ws_ode_cvec(s, n, 13), h, n);
+    for (i = 0; i < n; i++)
+        save[i] = ys[i];
+    for (st = 14; st <= 16 && rc == 0; st++) {
+        stage_state(s, n, &A[st], h);
+        rc = call(f, user, s, n, st, ws_ode_stage_t(t, C[st], h, t_new), calls);
+    }
+    if (rc == 0) {
+        int r;
+        for (r = 0; r < 4; r++) {
+            double *rc5 = ws_ode_vec(s, n, V_R + 4 + (unsigned)r);
+            for (i = 0; i < n; i++) {
+                double acc = 0.0;
+                int m;
+                for (m = 0; m < 12; m++)
+                    acc += D[r][m] * ws_ode_cvec(s, n, (unsigned)DJ[m])[i];
+                rc5[i] = h * acc;
+                if (!ws_finite(rc5[i]))
+                    *bad = 1;
+            }
+        }
+    }
+    for (i = 0; i < n; i++)
+        ys[i] = save[i];
+    return rc;
+}
+
 static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
 {
-    double *y = ws_ode_vec(s, n, V_Y), *ys = ws_ode_vec(s, n, V_YS);
-    const double rtol = s[H_RTOL], atol = s[H_ATOL];
     const int dense = s[H_DENSE] != 0.0;
     ws_ode_try tr;
-    size_t i;
 
     if (!ws_ode_begin(s, &tr))
         return WHEELSET_OK;
     for (;;) {
         const int rc_trial = ws_ode_trial(s, &tr);
-        const double h = tr.h, t = tr.t, t_new = tr.t_new, ah = tr.ah;
+        const double h = tr.h, t = tr.t, t_new = tr.t_new;
         double err = 0.0;
         int rc = 0, bad = 0, calls = 0;
         unsigned st;
@@ -1807,38 +1900,7 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
                 break;
         }
         if (rc == 0) {
-            /* new solution (into ys), error estimate */
-            const double *k1 = ws_ode_cvec(s, n, 1), *k9 = ws_ode_cvec(s, n, 9);
-            const double *k12 = ws_ode_cvec(s, n, 12);
-            double err5 = 0.0, err3 = 0.0, deno;
-            int m;
-            {
-                const row *b = &A[13];
-                for (i = 0; i < n; i++) {
-                    double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
-#pragma GCC unroll 8
-                    for (m = 0; m < 8; m++) {
-                        sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
-                        e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
-                    }
-                    e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
-                    ynew = y[i] + h * sb;
-                    if (!ws_finite(ynew))
-                        bad = 1;
-                    ay = fabs(y[i]);
-                    an = fabs(ynew);
-                    sk = atol + rtol * (ay > an ? ay : an);
-                    err5 += (e5 / sk) * (e5 / sk);
-                    err3 += (e3 / sk) * (e3 / sk);
-                    ys[i] = ynew;
-                }
-            }
-            deno = err5 + 0.01 * err3;
-            if (!(deno > 0.0))
-                deno = 1.0;
-            err = ah * err5 / sqrt((double)n * deno);
-            if (!ws_finite(err))
-                bad = 1;
+            err = dop_solution_err(s, n, h, tr.ah, &bad);
             if (!bad && err <= 1.0) {
                 /* f at the new point: next k1 (FSAL); failure rejects */
                 rc = call(f, user, s, n, 13, t_new, &calls);
@@ -1846,44 +1908,8 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
                     bad = 1;
             }
         }
-        if (rc == 0 && !bad && err <= 1.0 && dense) {
-            /* the dense output's rcont1..4 need y_new (in ys) before the
-             * extra stages overwrite ys */
-            double *r1 = ws_ode_vec(s, n, V_R), *r2 = ws_ode_vec(s, n, V_R + 1);
-            double *r3 = ws_ode_vec(s, n, V_R + 2), *r4 = ws_ode_vec(s, n, V_R + 3);
-            const double *k1 = ws_ode_cvec(s, n, 1), *k13 = ws_ode_cvec(s, n, 13);
-            double *save = ws_ode_vec(s, n, V_SCR);
-            for (i = 0; i < n; i++) {
-                double ydiff = ys[i] - y[i], bspl = h * k1[i] - ydiff;
-                save[i] = ys[i];
-                r1[i] = y[i];
-                r2[i] = ydiff;
-                r3[i] = bspl;
-                r4[i] = ydiff - h * k13[i] - bspl;
-            }
-            for (st = 14; st <= 16 && rc == 0; st++) {
-                stage_state(s, n, &A[st], h);
-                rc = call(f, user, s, n, st, ws_ode_stage_t(t, C[st], h, t_new), &calls);
-            }
-            if (rc == 0) {
-                int r;
-                for (r = 0; r < 4; r++) {
-                    double *rc5 = ws_ode_vec(s, n, V_R + 4 + (unsigned)r);
-                    for (i = 0; i < n; i++) {
-                        double acc = 0.0;
-                        int m;
-                        for (m = 0; m < 12; m++)
-                            acc += D[r][m] * ws_ode_cvec(s, n, (unsigned)DJ[m])[i];
-                        rc5[i] = h * acc;
-                        if (!ws_finite(rc5[i]))
-                            bad = 1;
-                    }
-                }
-            }
-            /* restore y_new into ys */
-            for (i = 0; i < n; i++)
-                ys[i] = save[i];
-        }
+        if (rc == 0 && !bad && err <= 1.0 && dense)
+            rc = dop_dense_coeffs(f, user, n, s, h, t, t_new, &calls, &bad);
         s[H_NFEV] += (double)calls;
         if (rc < 0)
             return WHEELSET_ECALLBACK;
@@ -6023,82 +6049,115 @@ int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1, siz
  * separate f's return from the next call (the rounding differs from
  * y + h (sum_l a_jl k_l) by about an ulp of y).  The error sum is formed
  * once from k_1..k_7 at the end. */
-static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
+/* Stages 2 to 7 of a trial step of size h from (t, y) (k1 = f(t, y) is
+ * stored); ys ends as the new solution.  Returns f's code (0 when all
+ * succeeded); *bad = 1 when the new solution is not finite (then f is not
+ * called on it).  Adds the calls made to *calls. */
+static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
+                       double t_new, int *calls, int *bad)
 {
     const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, V_K1);
     double *k2 = ws_ode_vec(s, n, V_K2), *k3 = ws_ode_vec(s, n, V_K3);
     double *k4 = ws_ode_vec(s, n, V_K4), *k5 = ws_ode_vec(s, n, V_K5);
     double *k6 = ws_ode_vec(s, n, V_K6), *k7 = ws_ode_vec(s, n, V_K7);
     double *ys = ws_ode_vec(s, n, V_YS);
-    const double rtol = s[H_RTOL], atol = s[H_ATOL], inv_n = 1.0 / (double)n;
-    ws_ode_try tr;
     size_t i;
+    int rc;
+
+    for (i = 0; i < n; i++)
+        ys[i] = y[i] + (h * A21) * k1[i];
+    rc = f(ws_ode_stage_t(t, C2, h, t_new), ys, k2, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
+    ++*calls;
+    rc = f(ws_ode_stage_t(t, C3, h, t_new), ys, k3, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
+    ++*calls;
+    rc = f(ws_ode_stage_t(t, C4, h, t_new), ys, k4, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i])) + (h * A54) * k4[i];
+    ++*calls;
+    rc = f(ws_ode_stage_t(t, C5, h, t_new), ys, k5, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]))
+                + (h * A65) * k5[i];
+    ++*calls;
+    rc = f(t_new, ys, k6, user);
+    if (rc != 0)
+        return rc;
+    /* the new solution; its finiteness decides whether f sees it */
+    for (i = 0; i < n; i++) {
+        ys[i] = (y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]))
+                + (h * A76) * k6[i];
+        *bad |= !ws_finite(ys[i]);
+    }
+    if (*bad)
+        return 0;
+    ++*calls;
+    return f(t_new, ys, k7, user);
+}
+
+/* The squared RMS error norm of the trial step (HNW I, (4.11)). */
+static double rk45_err2(const double *s, size_t n, double h)
+{
+    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
+    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
+    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
+    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
+    const double rtol = s[H_RTOL], atol = s[H_ATOL], inv_n = 1.0 / (double)n;
+    double err2 = 0.0;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        const double ay = fabs(y[i]), an = fabs(ys[i]);
+        const double sc = atol + rtol * (ay > an ? ay : an);
+        const double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
+                         / sc;
+        err2 += e * e;
+    }
+    return err2 * inv_n;
+}
+
+/* Shampine's dense-output coefficients of the accepted step. */
+static void rk45_dense_coeffs(double *s, size_t n, double h)
+{
+    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
+    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
+    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
+    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
+    double *r5 = ws_ode_vec(s, n, V_R5);
+    size_t i;
+    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R1), ws_ode_vec(s, n, V_R2), ws_ode_vec(s, n, V_R3),
+                         ws_ode_vec(s, n, V_R4), y, ys, k1, k7, h, n);
+    for (i = 0; i < n; i++)
+        r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+}
+
+static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
+{
+    ws_ode_try tr;
 
     if (!ws_ode_begin(s, &tr))
         return WHEELSET_OK;
     for (;;) {
-        double h, t, t_new, err2 = 0.0;
+        double h, err2 = 0.0;
         int rc = ws_ode_trial(s, &tr), bad = 0, calls = 1;
 
         if (rc != WHEELSET_OK)
             return rc;
         h = tr.h;
-        t = tr.t;
-        t_new = tr.t_new;
-
-        for (i = 0; i < n; i++)
-            ys[i] = y[i] + (h * A21) * k1[i];
-        rc = f(ws_ode_stage_t(t, C2, h, t_new), ys, k2, user);
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
-            calls++;
-            rc = f(ws_ode_stage_t(t, C3, h, t_new), ys, k3, user);
-        }
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
-            calls++;
-            rc = f(ws_ode_stage_t(t, C4, h, t_new), ys, k4, user);
-        }
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i]))
-                        + (h * A54) * k4[i];
-            calls++;
-            rc = f(ws_ode_stage_t(t, C5, h, t_new), ys, k5, user);
-        }
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]))
-                        + (h * A65) * k5[i];
-            calls++;
-            rc = f(t_new, ys, k6, user);
-        }
-        if (rc == 0) {
-            /* the new solution; its finiteness decides whether f sees it */
-            for (i = 0; i < n; i++) {
-                ys[i] = (y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]))
-                        + (h * A76) * k6[i];
-                bad |= !ws_finite(ys[i]);
-            }
-            if (!bad) {
-                calls++;
-                rc = f(t_new, ys, k7, user);
-            }
-        }
+        rc = rk45_stages(f, user, n, s, h, tr.t, tr.t_new, &calls, &bad);
         s[H_NFEV] += (double)calls;
         if (rc == 0 && !bad) {
-            for (i = 0; i < n; i++) {
-                const double ay = fabs(y[i]), an = fabs(ys[i]);
-                const double sc = atol + rtol * (ay > an ? ay : an);
-                const double e = h
-                                 * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i]
-                                    + E6 * k6[i] + E7 * k7[i])
-                                 / sc;
-                err2 += e * e;
-            }
-            err2 *= inv_n;
+            err2 = rk45_err2(s, n, h);
             if (!ws_finite(err2))
                 bad = 1;
         }
@@ -6113,20 +6172,8 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
                 hnew = ws_ode_resize(h, fac / SAFE, 1.0 / FAC_MAX, 1.0 / FAC_MIN);
             }
             s[H_ERROLD] = err2 > WS_ODE_ERR_OLD_MIN2 ? err2 : WS_ODE_ERR_OLD_MIN2;
-            if (s[H_DENSE] != 0.0) {
-                double *r1 = ws_ode_vec(s, n, V_R1), *r2 = ws_ode_vec(s, n, V_R2);
-                double *r3 = ws_ode_vec(s, n, V_R3), *r4 = ws_ode_vec(s, n, V_R4);
-                double *r5 = ws_ode_vec(s, n, V_R5);
-                for (i = 0; i < n; i++) {
-                    double ydiff = ys[i] - y[i], bspl = h * k1[i] - ydiff;
-                    r1[i] = y[i];
-                    r2[i] = ydiff;
-                    r3[i] = bspl;
-                    r4[i] = ydiff - h * k7[i] - bspl;
-                    r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i]
-                                 + D6 * k6[i] + D7 * k7[i]);
-                }
-            }
+            if (s[H_DENSE] != 0.0)
+                rk45_dense_coeffs(s, n, h);
             ws_ode_accept(s, n, &tr, V_YS, V_K7, hnew);
             return WHEELSET_OK;
         }

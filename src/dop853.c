@@ -193,19 +193,95 @@ static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage,
     return f(ts, ws_ode_cvec(s, n, V_YS), ws_ode_vec(s, n, stage), user);
 }
 
+/* The new solution y + h sum b_j k_j (into ys) and Hairer's error of DOP853
+ * (the 5th- and 3rd-order estimates, HNW I, II.10); *bad = 1 when the new
+ * solution or the error is not finite. */
+static double dop_solution_err(double *s, size_t n, double h, double ah, int *bad)
+{
+    const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, 1);
+    const double *k9 = ws_ode_cvec(s, n, 9), *k12 = ws_ode_cvec(s, n, 12);
+    double *ys = ws_ode_vec(s, n, V_YS);
+    const double rtol = s[H_RTOL], atol = s[H_ATOL];
+    const row *b = &A[13];
+    double err5 = 0.0, err3 = 0.0, deno, err;
+    size_t i;
+    int m;
+    for (i = 0; i < n; i++) {
+        double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
+#pragma GCC unroll 8
+        for (m = 0; m < 8; m++) {
+            sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
+            e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
+        }
+        e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
+        ynew = y[i] + h * sb;
+        if (!ws_finite(ynew))
+            *bad = 1;
+        ay = fabs(y[i]);
+        an = fabs(ynew);
+        sk = atol + rtol * (ay > an ? ay : an);
+        err5 += (e5 / sk) * (e5 / sk);
+        err3 += (e3 / sk) * (e3 / sk);
+        ys[i] = ynew;
+    }
+    deno = err5 + 0.01 * err3;
+    if (!(deno > 0.0))
+        deno = 1.0;
+    err = ah * err5 / sqrt((double)n * deno);
+    if (!ws_finite(err))
+        *bad = 1;
+    return err;
+}
+
+/* The dense output of the accepted step: rcont1..4 from y_new (in ys), then
+ * the three extra stages 14..16 and rcont5..8; ys is restored to y_new.
+ * Returns f's code; *bad = 1 when a coefficient is not finite. */
+static int dop_dense_coeffs(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
+                            double t_new, int *calls, int *bad)
+{
+    double *ys = ws_ode_vec(s, n, V_YS), *save = ws_ode_vec(s, n, V_SCR);
+    size_t i;
+    unsigned st;
+    int rc = 0;
+    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R), ws_ode_vec(s, n, V_R + 1), ws_ode_vec(s, n, V_R + 2),
+                         ws_ode_vec(s, n, V_R + 3), ws_ode_cvec(s, n, V_Y), ys, ws_ode_cvec(s, n, 1),
+                         ws_ode_cvec(s, n, 13), h, n);
+    for (i = 0; i < n; i++)
+        save[i] = ys[i];
+    for (st = 14; st <= 16 && rc == 0; st++) {
+        stage_state(s, n, &A[st], h);
+        rc = call(f, user, s, n, st, ws_ode_stage_t(t, C[st], h, t_new), calls);
+    }
+    if (rc == 0) {
+        int r;
+        for (r = 0; r < 4; r++) {
+            double *rc5 = ws_ode_vec(s, n, V_R + 4 + (unsigned)r);
+            for (i = 0; i < n; i++) {
+                double acc = 0.0;
+                int m;
+                for (m = 0; m < 12; m++)
+                    acc += D[r][m] * ws_ode_cvec(s, n, (unsigned)DJ[m])[i];
+                rc5[i] = h * acc;
+                if (!ws_finite(rc5[i]))
+                    *bad = 1;
+            }
+        }
+    }
+    for (i = 0; i < n; i++)
+        ys[i] = save[i];
+    return rc;
+}
+
 static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
 {
-    double *y = ws_ode_vec(s, n, V_Y), *ys = ws_ode_vec(s, n, V_YS);
-    const double rtol = s[H_RTOL], atol = s[H_ATOL];
     const int dense = s[H_DENSE] != 0.0;
     ws_ode_try tr;
-    size_t i;
 
     if (!ws_ode_begin(s, &tr))
         return WHEELSET_OK;
     for (;;) {
         const int rc_trial = ws_ode_trial(s, &tr);
-        const double h = tr.h, t = tr.t, t_new = tr.t_new, ah = tr.ah;
+        const double h = tr.h, t = tr.t, t_new = tr.t_new;
         double err = 0.0;
         int rc = 0, bad = 0, calls = 0;
         unsigned st;
@@ -224,38 +300,7 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
                 break;
         }
         if (rc == 0) {
-            /* new solution (into ys), error estimate */
-            const double *k1 = ws_ode_cvec(s, n, 1), *k9 = ws_ode_cvec(s, n, 9);
-            const double *k12 = ws_ode_cvec(s, n, 12);
-            double err5 = 0.0, err3 = 0.0, deno;
-            int m;
-            {
-                const row *b = &A[13];
-                for (i = 0; i < n; i++) {
-                    double sb = 0.0, e5 = 0.0, e3, sk, ynew, ay, an;
-#pragma GCC unroll 8
-                    for (m = 0; m < 8; m++) {
-                        sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
-                        e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
-                    }
-                    e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
-                    ynew = y[i] + h * sb;
-                    if (!ws_finite(ynew))
-                        bad = 1;
-                    ay = fabs(y[i]);
-                    an = fabs(ynew);
-                    sk = atol + rtol * (ay > an ? ay : an);
-                    err5 += (e5 / sk) * (e5 / sk);
-                    err3 += (e3 / sk) * (e3 / sk);
-                    ys[i] = ynew;
-                }
-            }
-            deno = err5 + 0.01 * err3;
-            if (!(deno > 0.0))
-                deno = 1.0;
-            err = ah * err5 / sqrt((double)n * deno);
-            if (!ws_finite(err))
-                bad = 1;
+            err = dop_solution_err(s, n, h, tr.ah, &bad);
             if (!bad && err <= 1.0) {
                 /* f at the new point: next k1 (FSAL); failure rejects */
                 rc = call(f, user, s, n, 13, t_new, &calls);
@@ -263,44 +308,8 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
                     bad = 1;
             }
         }
-        if (rc == 0 && !bad && err <= 1.0 && dense) {
-            /* the dense output's rcont1..4 need y_new (in ys) before the
-             * extra stages overwrite ys */
-            double *r1 = ws_ode_vec(s, n, V_R), *r2 = ws_ode_vec(s, n, V_R + 1);
-            double *r3 = ws_ode_vec(s, n, V_R + 2), *r4 = ws_ode_vec(s, n, V_R + 3);
-            const double *k1 = ws_ode_cvec(s, n, 1), *k13 = ws_ode_cvec(s, n, 13);
-            double *save = ws_ode_vec(s, n, V_SCR);
-            for (i = 0; i < n; i++) {
-                double ydiff = ys[i] - y[i], bspl = h * k1[i] - ydiff;
-                save[i] = ys[i];
-                r1[i] = y[i];
-                r2[i] = ydiff;
-                r3[i] = bspl;
-                r4[i] = ydiff - h * k13[i] - bspl;
-            }
-            for (st = 14; st <= 16 && rc == 0; st++) {
-                stage_state(s, n, &A[st], h);
-                rc = call(f, user, s, n, st, ws_ode_stage_t(t, C[st], h, t_new), &calls);
-            }
-            if (rc == 0) {
-                int r;
-                for (r = 0; r < 4; r++) {
-                    double *rc5 = ws_ode_vec(s, n, V_R + 4 + (unsigned)r);
-                    for (i = 0; i < n; i++) {
-                        double acc = 0.0;
-                        int m;
-                        for (m = 0; m < 12; m++)
-                            acc += D[r][m] * ws_ode_cvec(s, n, (unsigned)DJ[m])[i];
-                        rc5[i] = h * acc;
-                        if (!ws_finite(rc5[i]))
-                            bad = 1;
-                    }
-                }
-            }
-            /* restore y_new into ys */
-            for (i = 0; i < n; i++)
-                ys[i] = save[i];
-        }
+        if (rc == 0 && !bad && err <= 1.0 && dense)
+            rc = dop_dense_coeffs(f, user, n, s, h, t, t_new, &calls, &bad);
         s[H_NFEV] += (double)calls;
         if (rc < 0)
             return WHEELSET_ECALLBACK;

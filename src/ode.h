@@ -229,6 +229,23 @@ static inline void ws_ode_accept(double *s, size_t n, const ws_ode_try *tr, unsi
     s[H_HAVESTEP] = 1.0;
 }
 
+/* The part of the dense output both methods share (Hairer's rcont1..4 of
+ * DOPRI5 and DOP853): y, y_new - y, h k1 - (y_new - y) and
+ * (y_new - y) - h k_new - (h k1 - (y_new - y)), with k_new = f(t_new, y_new). */
+static inline void ws_ode_dense_hermite(double *r1, double *r2, double *r3, double *r4,
+                                        const double *y, const double *ynew, const double *k1,
+                                        const double *knew, double h, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        double ydiff = ynew[i] - y[i], bspl = h * k1[i] - ydiff;
+        r1[i] = y[i];
+        r2[i] = ydiff;
+        r3[i] = bspl;
+        r4[i] = ydiff - h * knew[i] - bspl;
+    }
+}
+
 /* Rejects the trial tr.  fac > 0: an error estimate above 1 asks for
  * h / min(fac, fac_hi); fac <= 0: f returned > 0 or a value was not
  * finite, h * shrink.  WHEELSET_ESTEP when the trial was at h_min or at

@@ -117,82 +117,115 @@
  * separate f's return from the next call (the rounding differs from
  * y + h (sum_l a_jl k_l) by about an ulp of y).  The error sum is formed
  * once from k_1..k_7 at the end. */
-static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
+/* Stages 2 to 7 of a trial step of size h from (t, y) (k1 = f(t, y) is
+ * stored); ys ends as the new solution.  Returns f's code (0 when all
+ * succeeded); *bad = 1 when the new solution is not finite (then f is not
+ * called on it).  Adds the calls made to *calls. */
+static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
+                       double t_new, int *calls, int *bad)
 {
     const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, V_K1);
     double *k2 = ws_ode_vec(s, n, V_K2), *k3 = ws_ode_vec(s, n, V_K3);
     double *k4 = ws_ode_vec(s, n, V_K4), *k5 = ws_ode_vec(s, n, V_K5);
     double *k6 = ws_ode_vec(s, n, V_K6), *k7 = ws_ode_vec(s, n, V_K7);
     double *ys = ws_ode_vec(s, n, V_YS);
-    const double rtol = s[H_RTOL], atol = s[H_ATOL], inv_n = 1.0 / (double)n;
-    ws_ode_try tr;
     size_t i;
+    int rc;
+
+    for (i = 0; i < n; i++)
+        ys[i] = y[i] + (h * A21) * k1[i];
+    rc = f(ws_ode_stage_t(t, C2, h, t_new), ys, k2, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
+    ++*calls;
+    rc = f(ws_ode_stage_t(t, C3, h, t_new), ys, k3, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
+    ++*calls;
+    rc = f(ws_ode_stage_t(t, C4, h, t_new), ys, k4, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i])) + (h * A54) * k4[i];
+    ++*calls;
+    rc = f(ws_ode_stage_t(t, C5, h, t_new), ys, k5, user);
+    if (rc != 0)
+        return rc;
+    for (i = 0; i < n; i++)
+        ys[i] = (y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]))
+                + (h * A65) * k5[i];
+    ++*calls;
+    rc = f(t_new, ys, k6, user);
+    if (rc != 0)
+        return rc;
+    /* the new solution; its finiteness decides whether f sees it */
+    for (i = 0; i < n; i++) {
+        ys[i] = (y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]))
+                + (h * A76) * k6[i];
+        *bad |= !ws_finite(ys[i]);
+    }
+    if (*bad)
+        return 0;
+    ++*calls;
+    return f(t_new, ys, k7, user);
+}
+
+/* The squared RMS error norm of the trial step (HNW I, (4.11)). */
+static double rk45_err2(const double *s, size_t n, double h)
+{
+    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
+    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
+    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
+    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
+    const double rtol = s[H_RTOL], atol = s[H_ATOL], inv_n = 1.0 / (double)n;
+    double err2 = 0.0;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        const double ay = fabs(y[i]), an = fabs(ys[i]);
+        const double sc = atol + rtol * (ay > an ? ay : an);
+        const double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
+                         / sc;
+        err2 += e * e;
+    }
+    return err2 * inv_n;
+}
+
+/* Shampine's dense-output coefficients of the accepted step. */
+static void rk45_dense_coeffs(double *s, size_t n, double h)
+{
+    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
+    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
+    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
+    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
+    double *r5 = ws_ode_vec(s, n, V_R5);
+    size_t i;
+    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R1), ws_ode_vec(s, n, V_R2), ws_ode_vec(s, n, V_R3),
+                         ws_ode_vec(s, n, V_R4), y, ys, k1, k7, h, n);
+    for (i = 0; i < n; i++)
+        r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+}
+
+static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
+{
+    ws_ode_try tr;
 
     if (!ws_ode_begin(s, &tr))
         return WHEELSET_OK;
     for (;;) {
-        double h, t, t_new, err2 = 0.0;
+        double h, err2 = 0.0;
         int rc = ws_ode_trial(s, &tr), bad = 0, calls = 1;
 
         if (rc != WHEELSET_OK)
             return rc;
         h = tr.h;
-        t = tr.t;
-        t_new = tr.t_new;
-
-        for (i = 0; i < n; i++)
-            ys[i] = y[i] + (h * A21) * k1[i];
-        rc = f(ws_ode_stage_t(t, C2, h, t_new), ys, k2, user);
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
-            calls++;
-            rc = f(ws_ode_stage_t(t, C3, h, t_new), ys, k3, user);
-        }
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
-            calls++;
-            rc = f(ws_ode_stage_t(t, C4, h, t_new), ys, k4, user);
-        }
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i]))
-                        + (h * A54) * k4[i];
-            calls++;
-            rc = f(ws_ode_stage_t(t, C5, h, t_new), ys, k5, user);
-        }
-        if (rc == 0) {
-            for (i = 0; i < n; i++)
-                ys[i] = (y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]))
-                        + (h * A65) * k5[i];
-            calls++;
-            rc = f(t_new, ys, k6, user);
-        }
-        if (rc == 0) {
-            /* the new solution; its finiteness decides whether f sees it */
-            for (i = 0; i < n; i++) {
-                ys[i] = (y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]))
-                        + (h * A76) * k6[i];
-                bad |= !ws_finite(ys[i]);
-            }
-            if (!bad) {
-                calls++;
-                rc = f(t_new, ys, k7, user);
-            }
-        }
+        rc = rk45_stages(f, user, n, s, h, tr.t, tr.t_new, &calls, &bad);
         s[H_NFEV] += (double)calls;
         if (rc == 0 && !bad) {
-            for (i = 0; i < n; i++) {
-                const double ay = fabs(y[i]), an = fabs(ys[i]);
-                const double sc = atol + rtol * (ay > an ? ay : an);
-                const double e = h
-                                 * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i]
-                                    + E6 * k6[i] + E7 * k7[i])
-                                 / sc;
-                err2 += e * e;
-            }
-            err2 *= inv_n;
+            err2 = rk45_err2(s, n, h);
             if (!ws_finite(err2))
                 bad = 1;
         }
@@ -207,20 +240,8 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
                 hnew = ws_ode_resize(h, fac / SAFE, 1.0 / FAC_MAX, 1.0 / FAC_MIN);
             }
             s[H_ERROLD] = err2 > WS_ODE_ERR_OLD_MIN2 ? err2 : WS_ODE_ERR_OLD_MIN2;
-            if (s[H_DENSE] != 0.0) {
-                double *r1 = ws_ode_vec(s, n, V_R1), *r2 = ws_ode_vec(s, n, V_R2);
-                double *r3 = ws_ode_vec(s, n, V_R3), *r4 = ws_ode_vec(s, n, V_R4);
-                double *r5 = ws_ode_vec(s, n, V_R5);
-                for (i = 0; i < n; i++) {
-                    double ydiff = ys[i] - y[i], bspl = h * k1[i] - ydiff;
-                    r1[i] = y[i];
-                    r2[i] = ydiff;
-                    r3[i] = bspl;
-                    r4[i] = ydiff - h * k7[i] - bspl;
-                    r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i]
-                                 + D6 * k6[i] + D7 * k7[i]);
-                }
-            }
+            if (s[H_DENSE] != 0.0)
+                rk45_dense_coeffs(s, n, h);
             ws_ode_accept(s, n, &tr, V_YS, V_K7, hnew);
             return WHEELSET_OK;
         }
