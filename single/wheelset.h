@@ -3948,12 +3948,8 @@ static inline ws_dual ws_du_div2(ws_dual x, ws_dual2 y)
 #define WS_GK_TOL 1e-9
 /* The partials' sums of wheelset_period_sens (after the period's own have
  * settled): the same criteria, relative to the largest partial. */
-#ifndef WS_SENS_QUAD_TOL
 #define WS_SENS_QUAD_TOL 1e-9
-#endif
-#ifndef WS_SENS_GK_TOL
 #define WS_SENS_GK_TOL 1e-9
-#endif
 /* The closed form of 1 - cos theta on the orbit is used while the sum of
  * the magnitudes of its bracket's terms is at most this many times the
  * bracket (its rounding error, in ulp); beyond, the integral form. */
@@ -5998,22 +5994,16 @@ int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1, siz
 
 /* ------------------------------------------------------- controller */
 
-#ifndef PI_BETA
 #define PI_BETA 0.04
-#endif
 #define PI_EXPO1 (0.2 - 0.75 * PI_BETA) /* exponent of err */
-#ifndef SAFE
 #define SAFE 0.9
-#endif
 #define FAC_MIN 0.2   /* h_new/h >= 0.2 */
 #define FAC_MAX 10.0  /* h_new/h <= 10 */
 /* Dead band: an accepted step with err in [DB_LO, DB_HI] keeps h (no pow).
  * With err = err_old the PI factor 0.9 err^-0.13 is 1 at err = 0.445 and
  * 1.2 at err = 0.11. Squared, since the code works with err^2. */
-#ifndef DB_LO2
 #define DB_LO2 (0.11 * 0.11)
 #define DB_HI2 (0.445 * 0.445)
-#endif
 #define MAX_CONSEC_REJECT 150  /* <= 6 * 150 = 900 RHS calls in one step */
 
 /* --------------------------------------------------------- layout */

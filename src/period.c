@@ -46,12 +46,8 @@
 #define WS_GK_TOL 1e-9
 /* The partials' sums of wheelset_period_sens (after the period's own have
  * settled): the same criteria, relative to the largest partial. */
-#ifndef WS_SENS_QUAD_TOL
 #define WS_SENS_QUAD_TOL 1e-9
-#endif
-#ifndef WS_SENS_GK_TOL
 #define WS_SENS_GK_TOL 1e-9
-#endif
 /* The closed form of 1 - cos theta on the orbit is used while the sum of
  * the magnitudes of its bracket's terms is at most this many times the
  * bracket (its rounding error, in ulp); beyond, the integral form. */

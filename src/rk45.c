@@ -66,22 +66,16 @@
 
 /* ------------------------------------------------------- controller */
 
-#ifndef PI_BETA
 #define PI_BETA 0.04
-#endif
 #define PI_EXPO1 (0.2 - 0.75 * PI_BETA) /* exponent of err */
-#ifndef SAFE
 #define SAFE 0.9
-#endif
 #define FAC_MIN 0.2   /* h_new/h >= 0.2 */
 #define FAC_MAX 10.0  /* h_new/h <= 10 */
 /* Dead band: an accepted step with err in [DB_LO, DB_HI] keeps h (no pow).
  * With err = err_old the PI factor 0.9 err^-0.13 is 1 at err = 0.445 and
  * 1.2 at err = 0.11. Squared, since the code works with err^2. */
-#ifndef DB_LO2
 #define DB_LO2 (0.11 * 0.11)
 #define DB_HI2 (0.445 * 0.445)
-#endif
 #define MAX_CONSEC_REJECT 150  /* <= 6 * 150 = 900 RHS calls in one step */
 
 /* --------------------------------------------------------- layout */
