@@ -1,26 +1,53 @@
 #!/bin/sh
 # amalgamate.sh SRCDIR OUT - writes the whole library as one C file OUT
-# (next to a copy of wheelset.h): the internal header inlined once, then every
-# SRCDIR/*.c in name order.  So that the files can share one translation unit:
-#   - each file's own #define's are #undef'd after it;
-#   - the internal functions that files share (ws_*, declared in internal.h)
-#     are declared static, so the file exports only the API;
-#   - file-scope names (static functions and objects, typedefs, struct tags)
-#     that another file also uses as an identifier are renamed with a macro
-#     (NAME -> NAME__FILE) around their own file, so that they neither clash
-#     nor shadow (-Wshadow) anything in the files after it.
-# The result compiles alone as C99 with the library's warnings; a firmware
-# build adds it to its sources (or #includes it, with WHEELSET_API defined
-# as static to keep every function local).
+# (next to a copy of wheelset.h): the internal headers inlined once, at
+# their first #include, then every SRCDIR/*.c in name order, as it is: plain
+# concatenation.  That works because the file-scope names of each file
+# (static functions and objects, typedefs, struct tags, enumerators and
+# macros) carry the file's own prefix (ode_, rk45_/RK45_, dop_/DOP_, ws_,
+# ...), so that none reaches into another file; this script checks it and
+# fails on a clash: a file-scope name of one file that occurs as an
+# identifier in the code of another file (comments and strings aside), which
+# in the shared translation unit would be a redefinition, a macro expanded
+# where it was not meant, or a -Wshadow warning.  The internal functions that
+# files share (ws_*, declared in the internal headers) become static, so
+# the file exports only the API.  The result compiles alone as C99 with the
+# library's warnings; a firmware build adds it to its sources (or #includes
+# it, with WHEELSET_API defined as static to keep every function local).  At
+# its end the files' own macros are #undef'd, so that they do not reach a
+# file that includes it.
 set -e
 src=$1 out=$2
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/wheelset-amalg.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT INT TERM
 files=$(ls "$src"/*.c | LC_ALL=C sort)
 
+# each file's code without comments, string and character literals
+for f in $files; do
+    awk '
+        BEGIN { inc = 0 }
+        {
+            line = $0; o = ""; i = 1; n = length(line)
+            while (i <= n) {
+                c = substr(line, i, 1); c2 = substr(line, i, 2)
+                if (inc) { if (c2 == "*/") { inc = 0; i += 2 } else i++; continue }
+                if (c2 == "/*") { inc = 1; i += 2; o = o " "; continue }
+                if (c2 == "//") break
+                if (c == "\"" || c == "\047") {
+                    q = c; i++
+                    while (i <= n && substr(line, i, 1) != q) i += (substr(line, i, 1) == "\\") ? 2 : 1
+                    i++; o = o " "; continue
+                }
+                o = o c; i++
+            }
+            print o
+        }' "$f" > "$tmp/$(basename "$f" .c).code"
+done
+
 # file-scope names per file: "name file"
 for f in $files; do
-    awk -v file="$(basename "$f" .c)" '
+    b=$(basename "$f" .c)
+    awk -v file="$b" '
         /^static[ \t]/ {
             d = $0
             while (d !~ /[(\[=;{]/ && (getline l) > 0) d = d " " l
@@ -39,14 +66,12 @@ for f in $files; do
                 intd = 0
             }
         }
-        # enumerators of a file-scope enum
         /^(typedef[ \t]+)?enum([ \t]+[A-Za-z_][A-Za-z0-9_]*)?[ \t]*\{?[ \t]*$/ || /^(typedef[ \t]+)?enum[^;]*\{/ { inenum = 1; body = "" }
         inenum {
             body = body " " $0
             if ($0 ~ /\}/) {
                 inenum = 0
                 sub(/^[^{]*\{/, "", body); sub(/\}.*/, "", body)
-                gsub(/\/\*([^*]|\*[^\/])*\*\//, " ", body)
                 k = split(body, items, ",")
                 for (i = 1; i <= k; i++) {
                     it = items[i]; sub(/=.*/, "", it); gsub(/[^A-Za-z0-9_]/, " ", it)
@@ -57,19 +82,24 @@ for f in $files; do
         /^(typedef[ \t]+)?(struct|union|enum)[ \t]+[A-Za-z_][A-Za-z0-9_]*/ {
             l = $0; sub(/^typedef[ \t]+/, "", l); split(l, w, /[^A-Za-z0-9_]+/); print w[2], file
         }
-    ' "$f"
+        /^[ \t]*#[ \t]*define[ \t]+[A-Za-z_]/ {
+            l = $0; sub(/^[ \t]*#[ \t]*define[ \t]+/, "", l); sub(/[^A-Za-z0-9_].*/, "", l); print l, file
+        }
+    ' "$tmp/$b.code"
 done | LC_ALL=C sort -u > "$tmp/names"
-# a file-scope name must not reach into the files after it (a clash, or a
-# local of the same name that -Wshadow reports): rename those that another
-# file also uses as an identifier
-: > "$tmp/rename"
+: > "$tmp/clash"
 while read -r n f; do
     for o in $files; do
-        [ "$(basename "$o" .c)" = "$f" ] && continue
-        if grep -qw -- "$n" "$o"; then echo "$n $f" >> "$tmp/rename"; break; fi
+        ob=$(basename "$o" .c)
+        [ "$ob" = "$f" ] && continue
+        if grep -qw -- "$n" "$tmp/$ob.code"; then echo "  $n of src/$f.c occurs in src/$ob.c" >> "$tmp/clash"; fi
     done
 done < "$tmp/names"
-awk '{ print $1 }' "$tmp/rename" | LC_ALL=C sort -u > "$tmp/clash"
+if [ -s "$tmp/clash" ]; then
+    echo "amalgamate: FAILED: file-scope names clash in one translation unit (give them the file's prefix):" >&2
+    cat "$tmp/clash" >&2
+    exit 1
+fi
 
 {
     echo "/*"
@@ -85,8 +115,6 @@ awk '{ print $1 }' "$tmp/rename" | LC_ALL=C sort -u > "$tmp/clash"
         b=$(basename "$f" .c)
         echo
         echo "/* ======================================================== src/$b.c */"
-        renames=$(awk -v file="$b" '$2 == file { print $1 }' "$tmp/rename")
-        for n in $renames; do echo "#define $n ${n}__$b"; done
         awk -v srcdir="$src" -v done_h="$done_h" '
             BEGIN { split(done_h, d, " "); for (i in d) seen[d[i]] = 1 }
             /^[ \t]*#[ \t]*include[ \t]*"wheelset\.h"/ { next }
@@ -114,12 +142,14 @@ awk '{ print $1 }' "$tmp/rename" | LC_ALL=C sort -u > "$tmp/clash"
         for h in $(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f" | grep -v '^wheelset\.h$' || true); do
             case " $done_h " in *" $h "*) ;; *) done_h="$done_h $h" ;; esac
         done
-        # the file's own macros end with it
-        for m in $(sed -n 's/^[[:space:]]*#[[:space:]]*define[[:space:]]\{1,\}\([A-Za-z_][A-Za-z0-9_]*\).*/\1/p' "$f" | LC_ALL=C sort -u); do
-            echo "#undef $m"
-        done
-        for n in $renames; do echo "#undef $n"; done
     done
+    # the files' own macros end with the library (an including file, e.g.
+    # the single header's WHEELSET_IMPLEMENTATION unit, does not see them)
+    echo
+    echo "/* ============================================ end of the files' macros */"
+    for f in $files; do
+        sed -n 's/^[[:space:]]*#[[:space:]]*define[[:space:]]\{1,\}\([A-Za-z_][A-Za-z0-9_]*\).*/\1/p' "$f"
+    done | LC_ALL=C sort -u | sed 's/^/#undef /'
 } > "$tmp/out.c"
 mv -f "$tmp/out.c" "$out"
-echo "amalgamate: $out from $(echo $files | wc -w | tr -d ' ') files ($(wc -l < "$out" | tr -d ' ') lines; renamed for the shared scope: $(tr '\n' ' ' < "$tmp/clash"))"
+echo "amalgamate: $out from $(echo $files | wc -w | tr -d ' ') files ($(wc -l < "$out" | tr -d ' ') lines; $(wc -l < "$tmp/names" | tr -d ' ') file-scope names, no clash)"

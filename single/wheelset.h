@@ -1300,11 +1300,6 @@ int wheelset_contact_solve(const wheelset_model *m, double psi, double theta, wh
 }
 
 /* ======================================================== src/dop853.c */
-#define A A__dop853
-#define C C__dop853
-#define D D__dop853
-#define call call__dop853
-#define row row__dop853
 /*
  * dop853.c - adaptive explicit Runge-Kutta pair of order 8 (error
  * estimators of orders 5 and 3) with a dense output of order 7: Hairer's
@@ -1626,7 +1621,7 @@ static int ws_ode_interval(const ws_ode_method *m, const double *state, double *
 
 /* --------------------------------------------------------- coefficients */
 
-static const double C[17] = {
+static const double DOP_C[17] = {
     0.0, 0.0, /* c[1] = 0 */
     0.526001519587677318785587544488e-01, 0.789002279381515978178381316732e-01,
     0.118350341907227396726757197510, 0.281649658092772603273242802490,
@@ -1636,13 +1631,13 @@ static const double C[17] = {
 };
 
 /* Sparse rows: stage s uses a[s][j] k_j for the listed j. */
-typedef struct row {
+typedef struct dop_row {
     int cnt;
     int j[12];
     double a[12];
-} row;
+} dop_row;
 
-static const row A[17] = {
+static const dop_row DOP_A[17] = {
     { 0, { 0 }, { 0 } },
     { 0, { 0 }, { 0 } },
     { 1, { 1 }, { 5.26001519587677318785587544488e-02 } },
@@ -1706,20 +1701,20 @@ static const row A[17] = {
 };
 
 /* 3rd-order estimator: b - bhh on (1, 9, 12) after forming sum b k */
-static const double BHH1 = 0.244094488188976377952755905512;
-static const double BHH2 = 0.733846688281611857341361741547;
-static const double BHH3 = 0.220588235294117647058823529412e-01;
+static const double DOP_BHH1 = 0.244094488188976377952755905512;
+static const double DOP_BHH2 = 0.733846688281611857341361741547;
+static const double DOP_BHH3 = 0.220588235294117647058823529412e-01;
 
 /* 5th-order estimator weights, stages 1, 6..12 */
-static const row ER = { 8, { 1, 6, 7, 8, 9, 10, 11, 12 },
+static const dop_row DOP_ER = { 8, { 1, 6, 7, 8, 9, 10, 11, 12 },
     { 0.1312004499419488073250102996e-01, -0.1225156446376204440720569753e+01,
       -0.4957589496572501915214079952, 0.1664377182454986536961530415e+01,
       -0.3503288487499736816886487290, 0.3341791187130174790297318841,
       0.8192320648511571246570742613e-01, -0.2235530786388629525884427845e-01 } };
 
 /* Dense output: rcont5..8 = h sum_j D[r][j] k_j over stages 1, 6..16 */
-static const int DJ[12] = { 1, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16 };
-static const double D[4][12] = {
+static const int DOP_DJ[12] = { 1, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16 };
+static const double DOP_D[4][12] = {
     { -0.84289382761090128651353491142e+01, 0.56671495351937776962531783590,
       -0.30689499459498916912797304727e+01, 0.23846676565120698287728149680e+01,
       0.21170345824450282767155149946e+01, -0.87139158377797299206789907490,
@@ -1748,32 +1743,32 @@ static const double D[4][12] = {
 
 /* ----------------------------------------------------------- controller */
 
-#define SAFE 0.75 /* DOP853: 0.9; see the top of the file */
-#define FAC_MIN (1.0 / 3.0) /* h_new/h >= 1/3 */
-#define FAC_MAX 6.0         /* h_new/h <= 6 */
-#define EXPO 0.125          /* 1/8 */
-#define DB_LO 0.1  /* below: grow (0.75 err^-1/8 >= 1) */
-#define DB_HI 0.43 /* above: shrink; between: keep h */
-#define MAX_CONSEC_REJECT 80  /* <= 12 * 80 = 960 calls in one step */
+#define DOP_SAFE 0.75 /* DOP853: 0.9; see the top of the file */
+#define DOP_FAC_MIN (1.0 / 3.0) /* h_new/h >= 1/3 */
+#define DOP_FAC_MAX 6.0         /* h_new/h <= 6 */
+#define DOP_EXPO 0.125          /* 1/8 */
+#define DOP_DB_LO 0.1  /* below: grow (0.75 err^-1/8 >= 1) */
+#define DOP_DB_HI 0.43 /* above: shrink; between: keep h */
+#define DOP_MAX_CONSEC_REJECT 80  /* <= 12 * 80 = 960 calls in one step */
 
 /* --------------------------------------------------------------- layout */
 
-#define MAGIC 8538538.53125 /* exact in binary */
-#define V_Y WS_ODE_V_Y /* k_j is vector j, j = 1..16 (k1 = WS_ODE_V_F0) */
-#define V_YS 17u /* stage state, then y_new */
-#define V_R 18u  /* rcont1..8: vectors 18..25 */
-#define V_SCR 26u
-#define NVEC 27u
+#define DOP_MAGIC 8538538.53125 /* exact in binary */
+#define DOP_V_Y WS_ODE_V_Y /* k_j is vector j, j = 1..16 (k1 = WS_ODE_V_F0) */
+#define DOP_V_YS 17u /* stage state, then y_new */
+#define DOP_V_R 18u  /* rcont1..8: vectors 18..25 */
+#define DOP_V_SCR 26u
+#define DOP_NVEC 27u
 
 /* ---------------------------------------------------------------- step */
 
 /* ys = y + h sum_j a_j k_j over the row r.  Expanded into loops unrolled
  * by the compiler (the rows are constants): each stage becomes a fixed sum,
  * with the same operations in the same order as the loop over the row. */
-WS_ALWAYS_INLINE void stage_state(double *s, size_t n, const row *r, double h)
+WS_ALWAYS_INLINE void dop_stage_state(double *s, size_t n, const dop_row *r, double h)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y);
-    double *ys = ws_ode_vec(s, n, V_YS);
+    const double *y = ws_ode_cvec(s, n, DOP_V_Y);
+    double *ys = ws_ode_vec(s, n, DOP_V_YS);
     size_t i;
     int m;
     for (i = 0; i < n; i++) {
@@ -1786,11 +1781,11 @@ WS_ALWAYS_INLINE void stage_state(double *s, size_t n, const row *r, double h)
 }
 
 /* Calls f for stage `stage` at ts into k_stage; 0, > 0 (retry) or < 0. */
-static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
+static int dop_call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
                 int *calls)
 {
     (*calls)++;
-    return f(ts, ws_ode_cvec(s, n, V_YS), ws_ode_vec(s, n, stage), user);
+    return f(ts, ws_ode_cvec(s, n, DOP_V_YS), ws_ode_vec(s, n, stage), user);
 }
 
 /* The new solution y + h sum b_j k_j (into ys) and Hairer's error of DOP853
@@ -1798,11 +1793,11 @@ static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage,
  * solution or the error is not finite. */
 static double dop_solution_err(double *s, size_t n, double h, double ah, int *bad)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, 1);
+    const double *y = ws_ode_cvec(s, n, DOP_V_Y), *k1 = ws_ode_cvec(s, n, 1);
     const double *k9 = ws_ode_cvec(s, n, 9), *k12 = ws_ode_cvec(s, n, 12);
-    double *ys = ws_ode_vec(s, n, V_YS);
+    double *ys = ws_ode_vec(s, n, DOP_V_YS);
     const double rtol = s[H_RTOL], atol = s[H_ATOL];
-    const row *b = &A[13];
+    const dop_row *b = &DOP_A[13];
     double err5 = 0.0, err3 = 0.0, deno, err;
     size_t i;
     int m;
@@ -1811,9 +1806,9 @@ static double dop_solution_err(double *s, size_t n, double h, double ah, int *ba
 #pragma GCC unroll 8
         for (m = 0; m < 8; m++) {
             sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
-            e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
+            e5 += DOP_ER.a[m] * ws_ode_cvec(s, n, (unsigned)DOP_ER.j[m])[i];
         }
-        e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
+        e3 = sb - DOP_BHH1 * k1[i] - DOP_BHH2 * k9[i] - DOP_BHH3 * k12[i];
         ynew = y[i] + h * sb;
         if (!ws_finite(ynew))
             *bad = 1;
@@ -1839,28 +1834,28 @@ static double dop_solution_err(double *s, size_t n, double h, double ah, int *ba
 static int dop_dense_coeffs(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
                             double t_new, int *calls, int *bad)
 {
-    double *ys = ws_ode_vec(s, n, V_YS), *save = ws_ode_vec(s, n, V_SCR);
+    double *ys = ws_ode_vec(s, n, DOP_V_YS), *save = ws_ode_vec(s, n, DOP_V_SCR);
     size_t i;
     unsigned st;
     int rc = 0;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R), ws_ode_vec(s, n, V_R + 1), ws_ode_vec(s, n, V_R + 2),
-                         ws_ode_vec(s, n, V_R + 3), ws_ode_cvec(s, n, V_Y), ys, ws_ode_cvec(s, n, 1),
+    ws_ode_dense_hermite(ws_ode_vec(s, n, DOP_V_R), ws_ode_vec(s, n, DOP_V_R + 1), ws_ode_vec(s, n, DOP_V_R + 2),
+                         ws_ode_vec(s, n, DOP_V_R + 3), ws_ode_cvec(s, n, DOP_V_Y), ys, ws_ode_cvec(s, n, 1),
                          ws_ode_cvec(s, n, 13), h, n);
     for (i = 0; i < n; i++)
         save[i] = ys[i];
     for (st = 14; st <= 16 && rc == 0; st++) {
-        stage_state(s, n, &A[st], h);
-        rc = call(f, user, s, n, st, ws_ode_stage_t(t, C[st], h, t_new), calls);
+        dop_stage_state(s, n, &DOP_A[st], h);
+        rc = dop_call(f, user, s, n, st, ws_ode_stage_t(t, DOP_C[st], h, t_new), calls);
     }
     if (rc == 0) {
         int r;
         for (r = 0; r < 4; r++) {
-            double *rc5 = ws_ode_vec(s, n, V_R + 4 + (unsigned)r);
+            double *rc5 = ws_ode_vec(s, n, DOP_V_R + 4 + (unsigned)r);
             for (i = 0; i < n; i++) {
                 double acc = 0.0;
                 int m;
                 for (m = 0; m < 12; m++)
-                    acc += D[r][m] * ws_ode_cvec(s, n, (unsigned)DJ[m])[i];
+                    acc += DOP_D[r][m] * ws_ode_cvec(s, n, (unsigned)DOP_DJ[m])[i];
                 rc5[i] = h * acc;
                 if (!ws_finite(rc5[i]))
                     *bad = 1;
@@ -1889,12 +1884,12 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc_trial != WHEELSET_OK)
             return rc_trial;
 
-        /* stages 2..12, unrolled: A[st] is then a constant row (gcc and clang
+        /* stages 2..12, unrolled: DOP_A[st] is then a constant row (gcc and clang
          * honour the pragma; another compiler keeps the loops) */
 #pragma GCC unroll 11
         for (st = 2; st <= 12; st++) {
-            stage_state(s, n, &A[st], h);
-            rc = call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, C[st], h, t_new),
+            dop_stage_state(s, n, &DOP_A[st], h);
+            rc = dop_call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, DOP_C[st], h, t_new),
                       &calls);
             if (rc != 0)
                 break;
@@ -1903,7 +1898,7 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             err = dop_solution_err(s, n, h, tr.ah, &bad);
             if (!bad && err <= 1.0) {
                 /* f at the new point: next k1 (FSAL); failure rejects */
-                rc = call(f, user, s, n, 13, t_new, &calls);
+                rc = dop_call(f, user, s, n, 13, t_new, &calls);
                 if (rc == 0 && !ws_all_finite(ws_ode_cvec(s, n, 13), n))
                     bad = 1;
             }
@@ -1917,15 +1912,15 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc == 0 && !bad && err <= 1.0) {
             /* accepted: keep h inside the dead band */
             double hnew = h;
-            if (!(err >= DB_LO && err <= DB_HI))
-                hnew = ws_ode_resize(h, pow(err, EXPO) / SAFE, 1.0 / FAC_MAX, 1.0 / FAC_MIN);
-            ws_ode_accept(s, n, &tr, V_YS, 13, hnew);
+            if (!(err >= DOP_DB_LO && err <= DOP_DB_HI))
+                hnew = ws_ode_resize(h, pow(err, DOP_EXPO) / DOP_SAFE, 1.0 / DOP_FAC_MAX, 1.0 / DOP_FAC_MIN);
+            ws_ode_accept(s, n, &tr, DOP_V_YS, 13, hnew);
             return WHEELSET_OK;
         }
 
         /* rejected: err > 1, non-finite, or f asked for a smaller step */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, EXPO) / SAFE : 0.0, 1.0 / FAC_MIN,
-                           FAC_MIN, MAX_CONSEC_REJECT);
+        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, DOP_EXPO) / DOP_SAFE : 0.0, 1.0 / DOP_FAC_MIN,
+                           DOP_FAC_MIN, DOP_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
     }
@@ -1937,15 +1932,15 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
 static double dop_dense(const double *s, size_t n, size_t i, double th)
 {
     const double th1 = 1.0 - th;
-    const double r1 = ws_ode_cvec(s, n, V_R)[i], r2 = ws_ode_cvec(s, n, V_R + 1)[i];
-    const double r3 = ws_ode_cvec(s, n, V_R + 2)[i], r4 = ws_ode_cvec(s, n, V_R + 3)[i];
-    const double r5 = ws_ode_cvec(s, n, V_R + 4)[i], r6 = ws_ode_cvec(s, n, V_R + 5)[i];
-    const double r7 = ws_ode_cvec(s, n, V_R + 6)[i], r8 = ws_ode_cvec(s, n, V_R + 7)[i];
+    const double r1 = ws_ode_cvec(s, n, DOP_V_R)[i], r2 = ws_ode_cvec(s, n, DOP_V_R + 1)[i];
+    const double r3 = ws_ode_cvec(s, n, DOP_V_R + 2)[i], r4 = ws_ode_cvec(s, n, DOP_V_R + 3)[i];
+    const double r5 = ws_ode_cvec(s, n, DOP_V_R + 4)[i], r6 = ws_ode_cvec(s, n, DOP_V_R + 5)[i];
+    const double r7 = ws_ode_cvec(s, n, DOP_V_R + 6)[i], r8 = ws_ode_cvec(s, n, DOP_V_R + 7)[i];
     const double conpar = r5 + th * (r6 + th1 * (r7 + th * r8));
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * conpar)));
 }
 
-static const ws_ode_method DOP853 = { MAGIC, NVEC, V_YS, V_R, V_SCR, 0.125, dop_step, dop_dense };
+static const ws_ode_method DOP853 = { DOP_MAGIC, DOP_NVEC, DOP_V_YS, DOP_V_R, DOP_V_SCR, 0.125, dop_step, dop_dense };
 
 /* ------------------------------------------------------------------ API */
 
@@ -2000,24 +1995,6 @@ int wheelset_dop853_interval(const double *state, double *t_start, double *t_end
 {
     return ws_ode_interval(&DOP853, state, t_start, t_end);
 }
-#undef DB_HI
-#undef DB_LO
-#undef EXPO
-#undef FAC_MAX
-#undef FAC_MIN
-#undef MAGIC
-#undef MAX_CONSEC_REJECT
-#undef NVEC
-#undef SAFE
-#undef V_R
-#undef V_SCR
-#undef V_Y
-#undef V_YS
-#undef A
-#undef C
-#undef D
-#undef call
-#undef row
 
 /* ======================================================== src/fields.c */
 /* fields.c - the constraint-consistent vector fields S, X, Z, Y (ERRATA E1, E2)
@@ -2462,8 +2439,6 @@ int wheelset_model_from_geometry(const wheelset_geometry *g, wheelset_model *m)
 }
 
 /* ======================================================== src/ode.c */
-#define bits bits__ode
-#define copy copy__ode
 /*
  * ode.c - the method-independent part of the adaptive integrators
  * (rk45.c, dop853.c): options, the starting step, the state check,
@@ -2480,28 +2455,28 @@ int wheelset_model_from_geometry(const wheelset_geometry *g, wheelset_model *m)
  */
 
 
-#define DEFAULT_MAX_STEPS 10000000.0
-#define DEFAULT_TOL 1e-6
-#define EVENT_SAMPLES 8
+#define ODE_DEFAULT_MAX_STEPS 10000000.0
+#define ODE_DEFAULT_TOL 1e-6
+#define ODE_EVENT_SAMPLES 8
 
-#define N_MAX_EXACT 4503599627370496.0   /* 2^52 */
-#define COUNT_MAX 9007199254740992.0     /* 2^53: counters are exact below */
+#define ODE_N_MAX_EXACT 4503599627370496.0   /* 2^52 */
+#define ODE_COUNT_MAX 9007199254740992.0     /* 2^53: counters are exact below */
 
 size_t ws_ode_work_len(const ws_ode_method *m, size_t n)
 {
-    if (n == 0 || n > (SIZE_MAX - (size_t)WS_ODE_HDR) / m->nvec || (double)n > N_MAX_EXACT)
+    if (n == 0 || n > (SIZE_MAX - (size_t)WS_ODE_HDR) / m->nvec || (double)n > ODE_N_MAX_EXACT)
         return 0;
     return (size_t)WS_ODE_HDR + m->nvec * n;
 }
 
 /* ---------------------------------------------------------- the state */
 
-static int is_count(double x)
+static int ode_is_count(double x)
 {
-    return x >= 0.0 && x <= COUNT_MAX && x == floor(x);
+    return x >= 0.0 && x <= ODE_COUNT_MAX && x == floor(x);
 }
 
-static int is_flag(double x)
+static int ode_is_flag(double x)
 {
     return x == 0.0 || x == 1.0;
 }
@@ -2516,14 +2491,14 @@ static int is_flag(double x)
  * top 53 bits, stored as the exact double of an integer below 2^53.  The 19
  * mixes are independent of each other (about 20 ns).  Not a defence against
  * a caller who recomputes it (the layout is private), only against damage. */
-static uint64_t bits(double x)
+static uint64_t ode_bits(double x)
 {
     union { double d; uint64_t u; } v;
     v.d = x;
     return v.u;
 }
 
-static uint64_t mix64(uint64_t x)
+static uint64_t ode_mix64(uint64_t x)
 {
     x ^= x >> 31;
     x *= UINT64_C(0xBF58476D1CE4E5B9);
@@ -2533,34 +2508,34 @@ static uint64_t mix64(uint64_t x)
     return x;
 }
 
-static double check_word(const double *s)
+static double ode_check_word(const double *s)
 {
     uint64_t sum = 0;
     unsigned i;
     for (i = 0; i < (unsigned)H_CHECK; i++)
-        sum += mix64(bits(s[i]) + (uint64_t)(i + 1u) * UINT64_C(0x9E3779B97F4A7C15));
-    return (double)(mix64(sum) >> 11);
+        sum += ode_mix64(ode_bits(s[i]) + (uint64_t)(i + 1u) * UINT64_C(0x9E3779B97F4A7C15));
+    return (double)(ode_mix64(sum) >> 11);
 }
 
 /* Writes the check word: after every change of the header. */
-static void seal(double *s)
+static void ode_seal(double *s)
 {
-    s[H_CHECK] = check_word(s);
+    s[H_CHECK] = ode_check_word(s);
 }
 
 /* n of a state written by ws_ode_init for method m, or 0 when s is not
  * such a state: the magic number is not m's, the check word does not match
  * (bit for bit) the header, or a header field is outside its range (ode.h),
  * e.g. caller memory overwritten.  Once per public call. */
-static size_t state_n(const ws_ode_method *m, const double *s)
+static size_t ode_state_n(const ws_ode_method *m, const double *s)
 {
     double dn;
     if (!s || s[H_MAGIC] != m->magic)
         return 0; /* nothing else is read: s may be shorter than a header */
-    if (bits(check_word(s)) != bits(s[H_CHECK]))
+    if (ode_bits(ode_check_word(s)) != ode_bits(s[H_CHECK]))
         return 0;
     dn = s[H_N];
-    if (!(dn >= 1.0 && dn <= N_MAX_EXACT) || dn != floor(dn))
+    if (!(dn >= 1.0 && dn <= ODE_N_MAX_EXACT) || dn != floor(dn))
         return 0;
     if (!ws_finite(s[H_T]) || !ws_finite(s[H_TPREV]) || !ws_finite(s[H_TEND])
         || !ws_finite(s[H_H]) || !ws_finite(s[H_HLAST]))
@@ -2573,41 +2548,41 @@ static size_t state_n(const ws_ode_method *m, const double *s)
     if (!(s[H_MAXSTEPS] >= 1.0 && s[H_MAXSTEPS] <= (double)SIZE_MAX)
         || s[H_MAXSTEPS] != floor(s[H_MAXSTEPS]))
         return 0;
-    if (!is_count(s[H_NFEV]) || !is_count(s[H_NACC]) || !is_count(s[H_NREJ]))
+    if (!ode_is_count(s[H_NFEV]) || !ode_is_count(s[H_NACC]) || !ode_is_count(s[H_NREJ]))
         return 0;
     if (!(s[H_ERROLD] >= WS_ODE_ERR_OLD_MIN2 && s[H_ERROLD] <= 1.0))
         return 0;
-    if (!is_flag(s[H_REJECTED]) || !is_flag(s[H_DENSE]) || !is_flag(s[H_HAVESTEP]))
+    if (!ode_is_flag(s[H_REJECTED]) || !ode_is_flag(s[H_DENSE]) || !ode_is_flag(s[H_HAVESTEP]))
         return 0;
     return (size_t)dn;
 }
 
 /* A counter of a valid state as a size_t, saturated (a 32-bit size_t). */
-static size_t count_size(double x)
+static size_t ode_count_size(double x)
 {
     return x >= (double)SIZE_MAX ? SIZE_MAX : (size_t)x;
 }
 
-#define FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
+#define ODE_FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
 
 /* A non-NULL stats must cover its first field (nfev): a size left 0 is a
  * mistake, not a request for nothing. */
-static int stats_ok(const wheelset_rk45_stats *st)
+static int ode_stats_ok(const wheelset_rk45_stats *st)
 {
-    return !st || FITS(st, wheelset_rk45_stats, nfev);
+    return !st || ODE_FITS(st, wheelset_rk45_stats, nfev);
 }
 
-static void write_stats(const double *s, wheelset_rk45_stats *st)
+static void ode_write_stats(const double *s, wheelset_rk45_stats *st)
 {
     if (!st)
         return;
-    if (FITS(st, wheelset_rk45_stats, nfev))
-        st->nfev = count_size(s[H_NFEV]);
-    if (FITS(st, wheelset_rk45_stats, naccept))
-        st->naccept = count_size(s[H_NACC]);
-    if (FITS(st, wheelset_rk45_stats, nreject))
-        st->nreject = count_size(s[H_NREJ]);
-    if (FITS(st, wheelset_rk45_stats, h_last))
+    if (ODE_FITS(st, wheelset_rk45_stats, nfev))
+        st->nfev = ode_count_size(s[H_NFEV]);
+    if (ODE_FITS(st, wheelset_rk45_stats, naccept))
+        st->naccept = ode_count_size(s[H_NACC]);
+    if (ODE_FITS(st, wheelset_rk45_stats, nreject))
+        st->nreject = ode_count_size(s[H_NREJ]);
+    if (ODE_FITS(st, wheelset_rk45_stats, h_last))
         st->h_last = s[H_HLAST];
 }
 
@@ -2622,29 +2597,29 @@ typedef struct ode_cfg {
  * which would silently drop every option), a tolerance <= 0 or non-finite,
  * an h_init, h_min or h_max < 0 or non-finite (also +Inf), or
  * h_min > h_max > 0. */
-static int read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
+static int ode_read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
 {
     double h_max = 0.0;
-    c->rtol = DEFAULT_TOL;
-    c->atol = DEFAULT_TOL;
+    c->rtol = ODE_DEFAULT_TOL;
+    c->atol = ODE_DEFAULT_TOL;
     c->h_init = 0.0;
     c->h_min = 0.0;
     c->h_max = HUGE_VAL;
-    c->max_steps = DEFAULT_MAX_STEPS;
+    c->max_steps = ODE_DEFAULT_MAX_STEPS;
     if (!o)
         return WHEELSET_OK;
-    if (!FITS(o, wheelset_rk45_opts, rtol))
+    if (!ODE_FITS(o, wheelset_rk45_opts, rtol))
         return WHEELSET_EINVAL;
     c->rtol = o->rtol;
-    if (FITS(o, wheelset_rk45_opts, atol))
+    if (ODE_FITS(o, wheelset_rk45_opts, atol))
         c->atol = o->atol;
-    if (FITS(o, wheelset_rk45_opts, h_init))
+    if (ODE_FITS(o, wheelset_rk45_opts, h_init))
         c->h_init = o->h_init;
-    if (FITS(o, wheelset_rk45_opts, h_min))
+    if (ODE_FITS(o, wheelset_rk45_opts, h_min))
         c->h_min = o->h_min;
-    if (FITS(o, wheelset_rk45_opts, h_max))
+    if (ODE_FITS(o, wheelset_rk45_opts, h_max))
         h_max = o->h_max;
-    if (FITS(o, wheelset_rk45_opts, max_steps) && o->max_steps != 0)
+    if (ODE_FITS(o, wheelset_rk45_opts, max_steps) && o->max_steps != 0)
         c->max_steps = (double)o->max_steps;
     if (!(h_max == 0.0 || (ws_finite(h_max) && h_max > 0.0)))
         return WHEELSET_EINVAL;
@@ -2662,7 +2637,7 @@ static int read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
 /* Hairer's starting step (HNW I, II.4) with RMS norms and the method's
  * exponent; uses the vectors F1 and ys.  Returns the signed step, or 0.0
  * with *rc set on a callback stop. */
-static double initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n,
+static double ode_initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n,
                            double *s, int *rc)
 {
     const double *y = ws_ode_cvec(s, n, WS_ODE_V_Y), *f0 = ws_ode_cvec(s, n, WS_ODE_V_F0);
@@ -2723,7 +2698,7 @@ static double initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, s
 /* Writes a state at (t0, y0) towards t_end into s (dense: keep the dense
  * output, for the stepping interface); f(t0, y0) and the starting step
  * unless t_end == t0. */
-static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
+static int ode_start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
                  const double *y0, double t_end, const wheelset_rk45_opts *opts, double *s,
                  int dense)
 {
@@ -2737,7 +2712,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
         return WHEELSET_EINVAL;
     if (!ws_all_finite(y0, n))
         return WHEELSET_EINVAL;
-    if (read_opts(opts, &c) != WHEELSET_OK)
+    if (ode_read_opts(opts, &c) != WHEELSET_OK)
         return WHEELSET_EINVAL;
 
     s[H_MAGIC] = 0.0; /* not usable until the end */
@@ -2775,7 +2750,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
             h = fmin(fmin(c.h_init, c.h_max), ws_ode_absdiff(t_end, t0));
             h = t_end > t0 ? h : -h;
         } else {
-            h = initial_step(m, f, user, n, s, &rc);
+            h = ode_initial_step(m, f, user, n, s, &rc);
             if (rc != WHEELSET_OK)
                 return rc;
         }
@@ -2787,7 +2762,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
             f0[i] = 0.0;
     }
     s[H_MAGIC] = m->magic;
-    seal(s);
+    ode_seal(s);
     return WHEELSET_OK;
 }
 
@@ -2800,12 +2775,12 @@ int ws_ode_init(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, do
         state[H_MAGIC] = 0.0; /* unusable after any error */
     if (need == 0 || state_len < need)
         return WHEELSET_EINVAL;
-    return start(m, f, user, n, t0, y0, t_end, opts, state, 1);
+    return ode_start(m, f, user, n, t0, y0, t_end, opts, state, 1);
 }
 
 /* ------------------------------------------------- driver and stepping */
 
-static void copy(double *dst, const double *src, size_t n)
+static void ode_copy(double *dst, const double *src, size_t n)
 {
     size_t i;
     for (i = 0; i < n; i++)
@@ -2819,9 +2794,9 @@ typedef struct ode_stop {
     int direction;
 } ode_stop;
 
-static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
+static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
                    double t, double *val);
-static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
                         void *user, int direction, double ta, double *ga, int *found,
                         double *t_root);
 
@@ -2829,20 +2804,20 @@ static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_ev
  * state keeps the dense output, g is evaluated at the start point and
  * searched in every accepted step; WHEELSET_EVENT with *t, y at the first
  * root) or without. */
-static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+static int ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
                  double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
                  double *work, wheelset_rk45_stats *stats)
 {
     double ga = 0.0, root = 0.0;
     int rc, found = 0;
 
-    if (!t || !y || !work || !stats_ok(stats) || (stop && !stop->g))
+    if (!t || !y || !work || !ode_stats_ok(stats) || (stop && !stop->g))
         return WHEELSET_EINVAL;
-    rc = start(m, f, user, n, *t, y, t_end, opts, work, stop != NULL);
+    rc = ode_start(m, f, user, n, *t, y, t_end, opts, work, stop != NULL);
     if (rc == WHEELSET_EINVAL)
         return rc;
     if (rc == WHEELSET_OK && stop && work[H_T] != t_end)
-        rc = event_g(m, work, n, stop->g, stop->user, work[H_T], &ga);
+        rc = ode_event_g(m, work, n, stop->g, stop->user, work[H_T], &ga);
     if (rc == WHEELSET_OK) {
         const ws_ode_step_fn step = m->fn_step;
         while (work[H_T] != t_end) {
@@ -2851,7 +2826,7 @@ static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
                 break;
             if (stop) {
                 /* ga: g at the start of the step, then at its end */
-                rc = event_search(m, work, n, stop->g, stop->user, stop->direction,
+                rc = ode_event_search(m, work, n, stop->g, stop->user, stop->direction,
                                   work[H_TPREV], &ga, &found, &root);
                 if (rc != WHEELSET_OK || found)
                     break;
@@ -2860,14 +2835,14 @@ static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     }
     if (found) {
         *t = root;
-        copy(y, ws_ode_cvec(work, n, m->v_scr), n); /* the interpolant at the root */
-        write_stats(work, stats);
+        ode_copy(y, ws_ode_cvec(work, n, m->v_scr), n); /* the interpolant at the root */
+        ode_write_stats(work, stats);
         return WHEELSET_EVENT;
     }
     /* the last accepted point, also on failure */
     *t = work[H_T];
-    copy(y, ws_ode_cvec(work, n, WS_ODE_V_Y), n);
-    write_stats(work, stats);
+    ode_copy(y, ws_ode_cvec(work, n, WS_ODE_V_Y), n);
+    ode_write_stats(work, stats);
     return rc;
 }
 
@@ -2875,7 +2850,7 @@ int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
                  double t_end, double *y, const wheelset_rk45_opts *opts, double *work,
                  wheelset_rk45_stats *stats)
 {
-    return drive(m, f, user, n, t, t_end, y, opts, NULL, work, stats);
+    return ode_drive(m, f, user, n, t, t_end, y, opts, NULL, work, stats);
 }
 
 int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
@@ -2886,13 +2861,13 @@ int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     stop.g = g;
     stop.user = g_user;
     stop.direction = direction;
-    return drive(m, f, user, n, t, t_end, y, opts, &stop, work, stats);
+    return ode_drive(m, f, user, n, t, t_end, y, opts, &stop, work, stats);
 }
 
 int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *state, double *t,
                 double *y)
 {
-    size_t n = state_n(m, state);
+    size_t n = ode_state_n(m, state);
     int rc;
     if (n == 0 || !f || !ws_rhs_len_ok(f, n))
         return WHEELSET_EINVAL;
@@ -2904,22 +2879,22 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
             return WHEELSET_EINVAL;
     }
     rc = m->fn_step(f, user, n, state);
-    seal(state); /* the step changed the header, also on failure */
+    ode_seal(state); /* the step changed the header, also on failure */
     if (rc != WHEELSET_OK)
         return rc;
     if (t)
         *t = state[H_T];
     if (y)
-        copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
+        ode_copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
     return WHEELSET_OK;
 }
 
 int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y,
                wheelset_rk45_stats *stats)
 {
-    size_t n = state_n(m, state);
+    size_t n = ode_state_n(m, state);
     const double *yv;
-    if (n == 0 || !stats_ok(stats))
+    if (n == 0 || !ode_stats_ok(stats))
         return WHEELSET_EINVAL;
     yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
     if (!ws_all_finite(yv, n))
@@ -2927,14 +2902,14 @@ int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y
     if (t)
         *t = state[H_T];
     if (y)
-        copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
-    write_stats(state, stats);
+        ode_copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
+    ode_write_stats(state, stats);
     return WHEELSET_OK;
 }
 
 int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start, double *t_end)
 {
-    if (state_n(m, state) == 0)
+    if (ode_state_n(m, state) == 0)
         return WHEELSET_EINVAL;
     /* H_TPREV is the current t before any step */
     if (t_start)
@@ -2947,14 +2922,14 @@ int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start
 /* -------------------------------------------------------- dense output */
 
 /* The interpolant of the last step at t (inside it; the end points exactly). */
-static void dense_eval(const ws_ode_method *m, const double *s, size_t n, double t, double *out)
+static void ode_dense_eval(const ws_ode_method *m, const double *s, size_t n, double t, double *out)
 {
     const double tp = s[H_TPREV], tc = s[H_T];
     size_t i;
     if (t == tc || s[H_HAVESTEP] == 0.0) {
-        copy(out, ws_ode_cvec(s, n, WS_ODE_V_Y), n);
+        ode_copy(out, ws_ode_cvec(s, n, WS_ODE_V_Y), n);
     } else if (t == tp) {
-        copy(out, ws_ode_cvec(s, n, m->v_r1), n);
+        ode_copy(out, ws_ode_cvec(s, n, m->v_r1), n);
     } else {
         const double th = (t - tp) / (tc - tp);
         for (i = 0; i < n; i++)
@@ -2963,7 +2938,7 @@ static void dense_eval(const ws_ode_method *m, const double *s, size_t n, double
 }
 
 /* 1 when t lies in the closed last step (or equals t when there is none). */
-static int in_last_step(const double *s, double t)
+static int ode_in_last_step(const double *s, double t)
 {
     const double tp = s[H_TPREV], tc = s[H_T];
     if (s[H_HAVESTEP] == 0.0 || s[H_DENSE] == 0.0)
@@ -2973,8 +2948,8 @@ static int in_last_step(const double *s, double t)
 
 int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *y)
 {
-    size_t n = state_n(m, state), i;
-    if (n == 0 || !y || !ws_finite(t) || !in_last_step(state, t))
+    size_t n = ode_state_n(m, state), i;
+    if (n == 0 || !y || !ws_finite(t) || !ode_in_last_step(state, t))
         return WHEELSET_EINVAL;
     /* first pass: check, so that y stays untouched on failure (the end
      * points too: vectors of a damaged state may hold anything) */
@@ -2990,25 +2965,25 @@ int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *
             if (!ws_finite(m->fn_dense(state, n, i, th)))
                 return WHEELSET_EDOMAIN;
     }
-    dense_eval(m, state, n, t, y);
+    ode_dense_eval(m, state, n, t, y);
     return WHEELSET_OK;
 }
 
 /* -------------------------------------------------------------- events */
 
-static int sgn(double g)
+static int ode_sgn(double g)
 {
     return (g > 0.0) - (g < 0.0);
 }
 
 /* g on the interpolant at t; EDOMAIN when the interpolant is not finite,
  * ECALLBACK for a non-zero return or a non-finite value. */
-static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
+static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
                    double t, double *val)
 {
     double *scr = ws_ode_vec(s, n, m->v_scr);
     double v = 0.0;
-    dense_eval(m, s, n, t, scr);
+    ode_dense_eval(m, s, n, t, scr);
     if (!ws_all_finite(scr, n))
         return WHEELSET_EDOMAIN;
     if (g(t, scr, &v, user) != 0 || !ws_finite(v))
@@ -3020,11 +2995,11 @@ static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g
 /* Root of g in (lo, hi], g(lo) of sign slo != 0, g(hi) of the other sign or
  * 0: Illinois (modified regula falsi) with a bisection safeguard.  Returns
  * the end of the final bracket on the far side of the sign change. */
-static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+static int ode_event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
                         void *user, double lo, double glo, double hi, double ghi, double *root)
 {
     const double scale = fabs(s[H_T] - s[H_TPREV]);
-    const int slo = sgn(glo);
+    const int slo = ode_sgn(glo);
     int side = 0, it;
     double width_old = fabs(hi - lo);
     for (it = 0; it < 200 && ghi != 0.0; it++) {
@@ -3043,10 +3018,10 @@ static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_ev
             mid = lo + 0.5 * (hi - lo);
         if (mid == lo || mid == hi)
             break; /* adjacent doubles */
-        rc = event_g(m, s, n, g, user, mid, &gm);
+        rc = ode_event_g(m, s, n, g, user, mid, &gm);
         if (rc != WHEELSET_OK)
             return rc;
-        if (sgn(gm) == slo) {
+        if (ode_sgn(gm) == slo) {
             lo = mid;
             glo = gm;
             if (side == -1)
@@ -3069,32 +3044,32 @@ static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_ev
  * *found = 1, *t_root and the interpolant at it in the scratch vector v_scr,
  * or *found = 0 and *ga = g at the end of the step.  One pass of
  * EVENT_SAMPLES samples, then the refinement. */
-static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
                         void *user, int direction, double ta, double *ga, int *found,
                         double *t_root)
 {
     const double tp = s[H_TPREV], tc = s[H_T], dir = tc > tp ? 1.0 : -1.0;
     double gta = *ga, root;
-    int sa = sgn(gta), rc;
+    int sa = ode_sgn(gta), rc;
     size_t j;
-    for (j = 1; j <= EVENT_SAMPLES; j++) {
-        double tb = j == EVENT_SAMPLES ? tc
-                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
+    for (j = 1; j <= ODE_EVENT_SAMPLES; j++) {
+        double tb = j == ODE_EVENT_SAMPLES ? tc
+                                       : tp + (tc - tp) * ((double)j / (double)ODE_EVENT_SAMPLES);
         double gb;
         int sb;
         if (dir * (tb - ta) <= 0.0)
             continue;
-        rc = event_g(m, s, n, g, user, tb, &gb);
+        rc = ode_event_g(m, s, n, g, user, tb, &gb);
         if (rc != WHEELSET_OK)
             return rc;
-        sb = sgn(gb);
+        sb = ode_sgn(gb);
         if (sa != 0 && sb != sa) {
             int crossing = sa < 0 ? 1 : -1;
             if (direction == 0 || (direction > 0) == (crossing > 0)) {
-                rc = event_refine(m, s, n, g, user, ta, gta, tb, gb, &root);
+                rc = ode_event_refine(m, s, n, g, user, ta, gta, tb, gb, &root);
                 if (rc != WHEELSET_OK)
                     return rc;
-                dense_eval(m, s, n, root, ws_ode_vec(s, n, m->v_scr));
+                ode_dense_eval(m, s, n, root, ws_ode_vec(s, n, m->v_scr));
                 *t_root = root;
                 *found = 1;
                 return WHEELSET_OK;
@@ -3112,7 +3087,7 @@ static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_ev
 int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *user,
                  int direction, double t_after, int *found, double *t_root, double *y_root)
 {
-    size_t n = state_n(m, state);
+    size_t n = ode_state_n(m, state);
     double tp, tc, dir, ta, ga, root = 0.0;
     int rc, fnd = 0;
 
@@ -3132,26 +3107,18 @@ int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *
         *found = 0;
         return WHEELSET_OK;
     }
-    rc = event_g(m, state, n, g, user, ta, &ga);
+    rc = ode_event_g(m, state, n, g, user, ta, &ga);
     if (rc == WHEELSET_OK)
-        rc = event_search(m, state, n, g, user, direction, ta, &ga, &fnd, &root);
+        rc = ode_event_search(m, state, n, g, user, direction, ta, &ga, &fnd, &root);
     if (rc != WHEELSET_OK)
         return rc;
     if (fnd) {
-        copy(y_root, ws_ode_cvec(state, n, m->v_scr), n);
+        ode_copy(y_root, ws_ode_cvec(state, n, m->v_scr), n);
         *t_root = root;
     }
     *found = fnd;
     return WHEELSET_OK;
 }
-#undef COUNT_MAX
-#undef DEFAULT_MAX_STEPS
-#undef DEFAULT_TOL
-#undef EVENT_SAMPLES
-#undef FITS
-#undef N_MAX_EXACT
-#undef bits
-#undef copy
 
 /* ======================================================== src/oscillator.c */
 /* oscillator.c - the reduced oscillator psi'' + omega2 psi + mu psi^3 +
@@ -5636,25 +5603,6 @@ int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambd
         dl[rc] = r[rc];
     return WHEELSET_OK;
 }
-#undef WS_BETA_COND
-#undef WS_CUSP_PROBES
-#undef WS_GK_PANELS
-#undef WS_GK_START
-#undef WS_GK_TOL
-#undef WS_MARGIN_DD
-#undef WS_MIN_ITER
-#undef WS_MIN_TOL
-#undef WS_NSAMPLE
-#undef WS_NTABLE
-#undef WS_NV
-#undef WS_PI
-#undef WS_QUAD_NMAX
-#undef WS_QUAD_TOL
-#undef WS_SENS_GK_TOL
-#undef WS_SENS_QUAD_TOL
-#undef WS_SINH_LAMBDA
-#undef WS_TINY_AMPLITUDE
-#undef WS_UNSEEN_AMPLITUDE
 
 /* ======================================================== src/phase.c */
 /* phase.c - the phase plane of X: domain classification, the apex and
@@ -5787,7 +5735,6 @@ int wheelset_saddles(const wheelset_model *m, double psi[2], int *count)
 }
 
 /* ======================================================== src/rk4.c */
-#define rk4_core rk4_core__rk4
 /*
  * rk4.c - the classic fixed-step fourth-order Runge-Kutta method.
  *
@@ -5924,8 +5871,6 @@ int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1, siz
         y[i] = cur[i];
     return WHEELSET_OK;
 }
-#undef RK4_N_MAX
-#undef rk4_core
 
 /* ======================================================== src/rk45.c */
 /*
@@ -5953,78 +5898,78 @@ int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1, siz
 
 /* ------------------------------------------------------------ tableau */
 
-#define C2 (1.0 / 5.0)
-#define C3 (3.0 / 10.0)
-#define C4 (4.0 / 5.0)
-#define C5 (8.0 / 9.0)
-#define A21 (1.0 / 5.0)
-#define A31 (3.0 / 40.0)
-#define A32 (9.0 / 40.0)
-#define A41 (44.0 / 45.0)
-#define A42 (-56.0 / 15.0)
-#define A43 (32.0 / 9.0)
-#define A51 (19372.0 / 6561.0)
-#define A52 (-25360.0 / 2187.0)
-#define A53 (64448.0 / 6561.0)
-#define A54 (-212.0 / 729.0)
-#define A61 (9017.0 / 3168.0)
-#define A62 (-355.0 / 33.0)
-#define A63 (46732.0 / 5247.0)
-#define A64 (49.0 / 176.0)
-#define A65 (-5103.0 / 18656.0)
-#define A71 (35.0 / 384.0)
-#define A73 (500.0 / 1113.0)
-#define A74 (125.0 / 192.0)
-#define A75 (-2187.0 / 6784.0)
-#define A76 (11.0 / 84.0)
+#define RK45_C2 (1.0 / 5.0)
+#define RK45_C3 (3.0 / 10.0)
+#define RK45_C4 (4.0 / 5.0)
+#define RK45_C5 (8.0 / 9.0)
+#define RK45_A21 (1.0 / 5.0)
+#define RK45_A31 (3.0 / 40.0)
+#define RK45_A32 (9.0 / 40.0)
+#define RK45_A41 (44.0 / 45.0)
+#define RK45_A42 (-56.0 / 15.0)
+#define RK45_A43 (32.0 / 9.0)
+#define RK45_A51 (19372.0 / 6561.0)
+#define RK45_A52 (-25360.0 / 2187.0)
+#define RK45_A53 (64448.0 / 6561.0)
+#define RK45_A54 (-212.0 / 729.0)
+#define RK45_A61 (9017.0 / 3168.0)
+#define RK45_A62 (-355.0 / 33.0)
+#define RK45_A63 (46732.0 / 5247.0)
+#define RK45_A64 (49.0 / 176.0)
+#define RK45_A65 (-5103.0 / 18656.0)
+#define RK45_A71 (35.0 / 384.0)
+#define RK45_A73 (500.0 / 1113.0)
+#define RK45_A74 (125.0 / 192.0)
+#define RK45_A75 (-2187.0 / 6784.0)
+#define RK45_A76 (11.0 / 84.0)
 /* e = b(5th order) - b(4th order) */
-#define E1 (71.0 / 57600.0)
-#define E3 (-71.0 / 16695.0)
-#define E4 (71.0 / 1920.0)
-#define E5 (-17253.0 / 339200.0)
-#define E6 (22.0 / 525.0)
-#define E7 (-1.0 / 40.0)
+#define RK45_E1 (71.0 / 57600.0)
+#define RK45_E3 (-71.0 / 16695.0)
+#define RK45_E4 (71.0 / 1920.0)
+#define RK45_E5 (-17253.0 / 339200.0)
+#define RK45_E6 (22.0 / 525.0)
+#define RK45_E7 (-1.0 / 40.0)
 /* Shampine's dense output */
-#define D1 (-12715105075.0 / 11282082432.0)
-#define D3 (87487479700.0 / 32700410799.0)
-#define D4 (-10690763975.0 / 1880347072.0)
-#define D5 (701980252875.0 / 199316789632.0)
-#define D6 (-1453857185.0 / 822651844.0)
-#define D7 (69997945.0 / 29380423.0)
+#define RK45_D1 (-12715105075.0 / 11282082432.0)
+#define RK45_D3 (87487479700.0 / 32700410799.0)
+#define RK45_D4 (-10690763975.0 / 1880347072.0)
+#define RK45_D5 (701980252875.0 / 199316789632.0)
+#define RK45_D6 (-1453857185.0 / 822651844.0)
+#define RK45_D7 (69997945.0 / 29380423.0)
 
 /* ------------------------------------------------------- controller */
 
-#define PI_BETA 0.04
-#define PI_EXPO1 (0.2 - 0.75 * PI_BETA) /* exponent of err */
-#define SAFE 0.9
-#define FAC_MIN 0.2   /* h_new/h >= 0.2 */
-#define FAC_MAX 10.0  /* h_new/h <= 10 */
+#define RK45_PI_BETA 0.04
+#define RK45_PI_EXPO1 (0.2 - 0.75 * RK45_PI_BETA) /* exponent of err */
+#define RK45_SAFE 0.9
+#define RK45_FAC_MIN 0.2   /* h_new/h >= 0.2 */
+#define RK45_FAC_MAX 10.0  /* h_new/h <= 10 */
 /* Dead band: an accepted step with err in [DB_LO, DB_HI] keeps h (no pow).
  * With err = err_old the PI factor 0.9 err^-0.13 is 1 at err = 0.445 and
  * 1.2 at err = 0.11. Squared, since the code works with err^2. */
-#define DB_LO2 (0.11 * 0.11)
-#define DB_HI2 (0.445 * 0.445)
-#define MAX_CONSEC_REJECT 150  /* <= 6 * 150 = 900 RHS calls in one step */
+#define RK45_DB_LO2 (0.11 * 0.11)
+#define RK45_DB_HI2 (0.445 * 0.445)
+#define RK45_MAX_CONSEC_REJECT 150  /* <= 6 * 150 = 900 RHS calls in one step */
 
 /* --------------------------------------------------------- layout */
 
-#define MAGIC 1234567.890625 /* exact in binary */
-#define NVEC 16u
-#define V_Y WS_ODE_V_Y
-#define V_K1 WS_ODE_V_F0 /* f(t, y): FSAL */
-#define V_K2 WS_ODE_V_F1
-#define V_K3 3u
-#define V_K4 4u
-#define V_K5 5u
-#define V_K6 6u
-#define V_K7 7u
-#define V_YS 8u  /* stage state, then y_new */
-#define V_R1 9u  /* dense output coefficients rcont1..5 */
-#define V_R2 10u
-#define V_R3 11u
-#define V_R4 12u
-#define V_R5 13u
-#define V_SCR 14u /* scratch of the event search */
+#define RK45_MAGIC 1234567.890625 /* exact in binary */
+#define RK45_NVEC 16u
+#define RK45_V_Y WS_ODE_V_Y
+#define RK45_V_K1 WS_ODE_V_F0 /* f(t, y): FSAL */
+#define RK45_V_K2 WS_ODE_V_F1
+#define RK45_V_K3 3u
+#define RK45_V_K4 4u
+#define RK45_V_K5 5u
+#define RK45_V_K6 6u
+#define RK45_V_K7 7u
+#define RK45_V_YS 8u  /* stage state, then y_new */
+#define RK45_V_R1 9u  /* dense output coefficients rcont1..5 */
+#define RK45_V_R2 10u
+#define RK45_V_R3 11u
+#define RK45_V_R4 12u
+#define RK45_V_R5 13u
+#define RK45_V_SCR 14u /* scratch of the event search */
 /* vector 15 is not used (the layout keeps its documented 16 vectors) */
 
 /* -------------------------------------------------------------- step */
@@ -6046,48 +5991,48 @@ int wheelset_rk4(wheelset_rhs f, void *user, size_t n, double t0, double t1, siz
 static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
                        double t_new, int *calls, int *bad)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, V_K1);
-    double *k2 = ws_ode_vec(s, n, V_K2), *k3 = ws_ode_vec(s, n, V_K3);
-    double *k4 = ws_ode_vec(s, n, V_K4), *k5 = ws_ode_vec(s, n, V_K5);
-    double *k6 = ws_ode_vec(s, n, V_K6), *k7 = ws_ode_vec(s, n, V_K7);
-    double *ys = ws_ode_vec(s, n, V_YS);
+    const double *y = ws_ode_cvec(s, n, RK45_V_Y), *k1 = ws_ode_cvec(s, n, RK45_V_K1);
+    double *k2 = ws_ode_vec(s, n, RK45_V_K2), *k3 = ws_ode_vec(s, n, RK45_V_K3);
+    double *k4 = ws_ode_vec(s, n, RK45_V_K4), *k5 = ws_ode_vec(s, n, RK45_V_K5);
+    double *k6 = ws_ode_vec(s, n, RK45_V_K6), *k7 = ws_ode_vec(s, n, RK45_V_K7);
+    double *ys = ws_ode_vec(s, n, RK45_V_YS);
     size_t i;
     int rc;
 
     for (i = 0; i < n; i++)
-        ys[i] = y[i] + (h * A21) * k1[i];
-    rc = f(ws_ode_stage_t(t, C2, h, t_new), ys, k2, user);
+        ys[i] = y[i] + (h * RK45_A21) * k1[i];
+    rc = f(ws_ode_stage_t(t, RK45_C2, h, t_new), ys, k2, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
+        ys[i] = (y[i] + h * (RK45_A31 * k1[i])) + (h * RK45_A32) * k2[i];
     ++*calls;
-    rc = f(ws_ode_stage_t(t, C3, h, t_new), ys, k3, user);
+    rc = f(ws_ode_stage_t(t, RK45_C3, h, t_new), ys, k3, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
+        ys[i] = (y[i] + h * (RK45_A41 * k1[i] + RK45_A42 * k2[i])) + (h * RK45_A43) * k3[i];
     ++*calls;
-    rc = f(ws_ode_stage_t(t, C4, h, t_new), ys, k4, user);
+    rc = f(ws_ode_stage_t(t, RK45_C4, h, t_new), ys, k4, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i])) + (h * A54) * k4[i];
+        ys[i] = (y[i] + h * (RK45_A51 * k1[i] + RK45_A52 * k2[i] + RK45_A53 * k3[i])) + (h * RK45_A54) * k4[i];
     ++*calls;
-    rc = f(ws_ode_stage_t(t, C5, h, t_new), ys, k5, user);
+    rc = f(ws_ode_stage_t(t, RK45_C5, h, t_new), ys, k5, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]))
-                + (h * A65) * k5[i];
+        ys[i] = (y[i] + h * (RK45_A61 * k1[i] + RK45_A62 * k2[i] + RK45_A63 * k3[i] + RK45_A64 * k4[i]))
+                + (h * RK45_A65) * k5[i];
     ++*calls;
     rc = f(t_new, ys, k6, user);
     if (rc != 0)
         return rc;
     /* the new solution; its finiteness decides whether f sees it */
     for (i = 0; i < n; i++) {
-        ys[i] = (y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]))
-                + (h * A76) * k6[i];
+        ys[i] = (y[i] + h * (RK45_A71 * k1[i] + RK45_A73 * k3[i] + RK45_A74 * k4[i] + RK45_A75 * k5[i]))
+                + (h * RK45_A76) * k6[i];
         *bad |= !ws_finite(ys[i]);
     }
     if (*bad)
@@ -6099,17 +6044,17 @@ static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h
 /* The squared RMS error norm of the trial step (HNW I, (4.11)). */
 static double rk45_err2(const double *s, size_t n, double h)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
-    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
-    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
-    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
+    const double *y = ws_ode_cvec(s, n, RK45_V_Y), *ys = ws_ode_cvec(s, n, RK45_V_YS);
+    const double *k1 = ws_ode_cvec(s, n, RK45_V_K1), *k3 = ws_ode_cvec(s, n, RK45_V_K3);
+    const double *k4 = ws_ode_cvec(s, n, RK45_V_K4), *k5 = ws_ode_cvec(s, n, RK45_V_K5);
+    const double *k6 = ws_ode_cvec(s, n, RK45_V_K6), *k7 = ws_ode_cvec(s, n, RK45_V_K7);
     const double rtol = s[H_RTOL], atol = s[H_ATOL], inv_n = 1.0 / (double)n;
     double err2 = 0.0;
     size_t i;
     for (i = 0; i < n; i++) {
         const double ay = fabs(y[i]), an = fabs(ys[i]);
         const double sc = atol + rtol * (ay > an ? ay : an);
-        const double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
+        const double e = h * (RK45_E1 * k1[i] + RK45_E3 * k3[i] + RK45_E4 * k4[i] + RK45_E5 * k5[i] + RK45_E6 * k6[i] + RK45_E7 * k7[i])
                          / sc;
         err2 += e * e;
     }
@@ -6119,16 +6064,16 @@ static double rk45_err2(const double *s, size_t n, double h)
 /* Shampine's dense-output coefficients of the accepted step. */
 static void rk45_dense_coeffs(double *s, size_t n, double h)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
-    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
-    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
-    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
-    double *r5 = ws_ode_vec(s, n, V_R5);
+    const double *y = ws_ode_cvec(s, n, RK45_V_Y), *ys = ws_ode_cvec(s, n, RK45_V_YS);
+    const double *k1 = ws_ode_cvec(s, n, RK45_V_K1), *k3 = ws_ode_cvec(s, n, RK45_V_K3);
+    const double *k4 = ws_ode_cvec(s, n, RK45_V_K4), *k5 = ws_ode_cvec(s, n, RK45_V_K5);
+    const double *k6 = ws_ode_cvec(s, n, RK45_V_K6), *k7 = ws_ode_cvec(s, n, RK45_V_K7);
+    double *r5 = ws_ode_vec(s, n, RK45_V_R5);
     size_t i;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R1), ws_ode_vec(s, n, V_R2), ws_ode_vec(s, n, V_R3),
-                         ws_ode_vec(s, n, V_R4), y, ys, k1, k7, h, n);
+    ws_ode_dense_hermite(ws_ode_vec(s, n, RK45_V_R1), ws_ode_vec(s, n, RK45_V_R2), ws_ode_vec(s, n, RK45_V_R3),
+                         ws_ode_vec(s, n, RK45_V_R4), y, ys, k1, k7, h, n);
     for (i = 0; i < n; i++)
-        r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        r5[i] = h * (RK45_D1 * k1[i] + RK45_D3 * k3[i] + RK45_D4 * k4[i] + RK45_D5 * k5[i] + RK45_D6 * k6[i] + RK45_D7 * k7[i]);
 }
 
 static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
@@ -6157,21 +6102,21 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc == 0 && !bad && err2 <= 1.0) {
             /* accepted: PI controller outside the dead band */
             double hnew = h;
-            if (!(err2 >= DB_LO2 && err2 <= DB_HI2)) {
-                const double fac = pow(err2, 0.5 * PI_EXPO1) / pow(s[H_ERROLD], 0.5 * PI_BETA);
-                hnew = ws_ode_resize(h, fac / SAFE, 1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            if (!(err2 >= RK45_DB_LO2 && err2 <= RK45_DB_HI2)) {
+                const double fac = pow(err2, 0.5 * RK45_PI_EXPO1) / pow(s[H_ERROLD], 0.5 * RK45_PI_BETA);
+                hnew = ws_ode_resize(h, fac / RK45_SAFE, 1.0 / RK45_FAC_MAX, 1.0 / RK45_FAC_MIN);
             }
             s[H_ERROLD] = err2 > WS_ODE_ERR_OLD_MIN2 ? err2 : WS_ODE_ERR_OLD_MIN2;
             if (s[H_DENSE] != 0.0)
                 rk45_dense_coeffs(s, n, h);
-            ws_ode_accept(s, n, &tr, V_YS, V_K7, hnew);
+            ws_ode_accept(s, n, &tr, RK45_V_YS, RK45_V_K7, hnew);
             return WHEELSET_OK;
         }
 
         /* rejected: error too large (err2 > 1), non-finite, or the RHS asked
          * for it */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err2, 0.5 * PI_EXPO1) / SAFE : 0.0,
-                           1.0 / FAC_MIN, FAC_MIN, MAX_CONSEC_REJECT);
+        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err2, 0.5 * RK45_PI_EXPO1) / RK45_SAFE : 0.0,
+                           1.0 / RK45_FAC_MIN, RK45_FAC_MIN, RK45_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
     }
@@ -6181,13 +6126,13 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
 static double rk45_dense(const double *s, size_t n, size_t i, double th)
 {
     const double th1 = 1.0 - th;
-    const double r1 = ws_ode_cvec(s, n, V_R1)[i], r2 = ws_ode_cvec(s, n, V_R2)[i];
-    const double r3 = ws_ode_cvec(s, n, V_R3)[i], r4 = ws_ode_cvec(s, n, V_R4)[i];
-    const double r5 = ws_ode_cvec(s, n, V_R5)[i];
+    const double r1 = ws_ode_cvec(s, n, RK45_V_R1)[i], r2 = ws_ode_cvec(s, n, RK45_V_R2)[i];
+    const double r3 = ws_ode_cvec(s, n, RK45_V_R3)[i], r4 = ws_ode_cvec(s, n, RK45_V_R4)[i];
+    const double r5 = ws_ode_cvec(s, n, RK45_V_R5)[i];
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * r5)));
 }
 
-static const ws_ode_method RK45 = { MAGIC, NVEC, V_YS, V_R1, V_SCR, 0.2, rk45_step, rk45_dense };
+static const ws_ode_method RK45 = { RK45_MAGIC, RK45_NVEC, RK45_V_YS, RK45_V_R1, RK45_V_SCR, 0.2, rk45_step, rk45_dense };
 
 /* ------------------------------------------------------------- API */
 
@@ -6242,67 +6187,6 @@ int wheelset_rk45_interval(const double *state, double *t_start, double *t_end)
 {
     return ws_ode_interval(&RK45, state, t_start, t_end);
 }
-#undef A21
-#undef A31
-#undef A32
-#undef A41
-#undef A42
-#undef A43
-#undef A51
-#undef A52
-#undef A53
-#undef A54
-#undef A61
-#undef A62
-#undef A63
-#undef A64
-#undef A65
-#undef A71
-#undef A73
-#undef A74
-#undef A75
-#undef A76
-#undef C2
-#undef C3
-#undef C4
-#undef C5
-#undef D1
-#undef D3
-#undef D4
-#undef D5
-#undef D6
-#undef D7
-#undef DB_HI2
-#undef DB_LO2
-#undef E1
-#undef E3
-#undef E4
-#undef E5
-#undef E6
-#undef E7
-#undef FAC_MAX
-#undef FAC_MIN
-#undef MAGIC
-#undef MAX_CONSEC_REJECT
-#undef NVEC
-#undef PI_BETA
-#undef PI_EXPO1
-#undef SAFE
-#undef V_K1
-#undef V_K2
-#undef V_K3
-#undef V_K4
-#undef V_K5
-#undef V_K6
-#undef V_K7
-#undef V_R1
-#undef V_R2
-#undef V_R3
-#undef V_R4
-#undef V_R5
-#undef V_SCR
-#undef V_Y
-#undef V_YS
 
 /* ======================================================== src/rk4_field.c */
 /*
@@ -6464,4 +6348,106 @@ const char *wheelset_strerror(int code)
     default:                  return "unknown error code";
     }
 }
+
+/* ============================================ end of the files' macros */
+#undef DOP_DB_HI
+#undef DOP_DB_LO
+#undef DOP_EXPO
+#undef DOP_FAC_MAX
+#undef DOP_FAC_MIN
+#undef DOP_MAGIC
+#undef DOP_MAX_CONSEC_REJECT
+#undef DOP_NVEC
+#undef DOP_SAFE
+#undef DOP_V_R
+#undef DOP_V_SCR
+#undef DOP_V_Y
+#undef DOP_V_YS
+#undef ODE_COUNT_MAX
+#undef ODE_DEFAULT_MAX_STEPS
+#undef ODE_DEFAULT_TOL
+#undef ODE_EVENT_SAMPLES
+#undef ODE_FITS
+#undef ODE_N_MAX_EXACT
+#undef RK45_A21
+#undef RK45_A31
+#undef RK45_A32
+#undef RK45_A41
+#undef RK45_A42
+#undef RK45_A43
+#undef RK45_A51
+#undef RK45_A52
+#undef RK45_A53
+#undef RK45_A54
+#undef RK45_A61
+#undef RK45_A62
+#undef RK45_A63
+#undef RK45_A64
+#undef RK45_A65
+#undef RK45_A71
+#undef RK45_A73
+#undef RK45_A74
+#undef RK45_A75
+#undef RK45_A76
+#undef RK45_C2
+#undef RK45_C3
+#undef RK45_C4
+#undef RK45_C5
+#undef RK45_D1
+#undef RK45_D3
+#undef RK45_D4
+#undef RK45_D5
+#undef RK45_D6
+#undef RK45_D7
+#undef RK45_DB_HI2
+#undef RK45_DB_LO2
+#undef RK45_E1
+#undef RK45_E3
+#undef RK45_E4
+#undef RK45_E5
+#undef RK45_E6
+#undef RK45_E7
+#undef RK45_FAC_MAX
+#undef RK45_FAC_MIN
+#undef RK45_MAGIC
+#undef RK45_MAX_CONSEC_REJECT
+#undef RK45_NVEC
+#undef RK45_PI_BETA
+#undef RK45_PI_EXPO1
+#undef RK45_SAFE
+#undef RK45_V_K1
+#undef RK45_V_K2
+#undef RK45_V_K3
+#undef RK45_V_K4
+#undef RK45_V_K5
+#undef RK45_V_K6
+#undef RK45_V_K7
+#undef RK45_V_R1
+#undef RK45_V_R2
+#undef RK45_V_R3
+#undef RK45_V_R4
+#undef RK45_V_R5
+#undef RK45_V_SCR
+#undef RK45_V_Y
+#undef RK45_V_YS
+#undef RK4_N_MAX
+#undef WS_BETA_COND
+#undef WS_CUSP_PROBES
+#undef WS_GK_PANELS
+#undef WS_GK_START
+#undef WS_GK_TOL
+#undef WS_MARGIN_DD
+#undef WS_MIN_ITER
+#undef WS_MIN_TOL
+#undef WS_NSAMPLE
+#undef WS_NTABLE
+#undef WS_NV
+#undef WS_PI
+#undef WS_QUAD_NMAX
+#undef WS_QUAD_TOL
+#undef WS_SENS_GK_TOL
+#undef WS_SENS_QUAD_TOL
+#undef WS_SINH_LAMBDA
+#undef WS_TINY_AMPLITUDE
+#undef WS_UNSEEN_AMPLITUDE
 #endif /* WHEELSET_IMPLEMENTATION */

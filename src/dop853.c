@@ -26,7 +26,7 @@
 
 /* --------------------------------------------------------- coefficients */
 
-static const double C[17] = {
+static const double DOP_C[17] = {
     0.0, 0.0, /* c[1] = 0 */
     0.526001519587677318785587544488e-01, 0.789002279381515978178381316732e-01,
     0.118350341907227396726757197510, 0.281649658092772603273242802490,
@@ -36,13 +36,13 @@ static const double C[17] = {
 };
 
 /* Sparse rows: stage s uses a[s][j] k_j for the listed j. */
-typedef struct row {
+typedef struct dop_row {
     int cnt;
     int j[12];
     double a[12];
-} row;
+} dop_row;
 
-static const row A[17] = {
+static const dop_row DOP_A[17] = {
     { 0, { 0 }, { 0 } },
     { 0, { 0 }, { 0 } },
     { 1, { 1 }, { 5.26001519587677318785587544488e-02 } },
@@ -106,20 +106,20 @@ static const row A[17] = {
 };
 
 /* 3rd-order estimator: b - bhh on (1, 9, 12) after forming sum b k */
-static const double BHH1 = 0.244094488188976377952755905512;
-static const double BHH2 = 0.733846688281611857341361741547;
-static const double BHH3 = 0.220588235294117647058823529412e-01;
+static const double DOP_BHH1 = 0.244094488188976377952755905512;
+static const double DOP_BHH2 = 0.733846688281611857341361741547;
+static const double DOP_BHH3 = 0.220588235294117647058823529412e-01;
 
 /* 5th-order estimator weights, stages 1, 6..12 */
-static const row ER = { 8, { 1, 6, 7, 8, 9, 10, 11, 12 },
+static const dop_row DOP_ER = { 8, { 1, 6, 7, 8, 9, 10, 11, 12 },
     { 0.1312004499419488073250102996e-01, -0.1225156446376204440720569753e+01,
       -0.4957589496572501915214079952, 0.1664377182454986536961530415e+01,
       -0.3503288487499736816886487290, 0.3341791187130174790297318841,
       0.8192320648511571246570742613e-01, -0.2235530786388629525884427845e-01 } };
 
 /* Dense output: rcont5..8 = h sum_j D[r][j] k_j over stages 1, 6..16 */
-static const int DJ[12] = { 1, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16 };
-static const double D[4][12] = {
+static const int DOP_DJ[12] = { 1, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16 };
+static const double DOP_D[4][12] = {
     { -0.84289382761090128651353491142e+01, 0.56671495351937776962531783590,
       -0.30689499459498916912797304727e+01, 0.23846676565120698287728149680e+01,
       0.21170345824450282767155149946e+01, -0.87139158377797299206789907490,
@@ -148,32 +148,32 @@ static const double D[4][12] = {
 
 /* ----------------------------------------------------------- controller */
 
-#define SAFE 0.75 /* DOP853: 0.9; see the top of the file */
-#define FAC_MIN (1.0 / 3.0) /* h_new/h >= 1/3 */
-#define FAC_MAX 6.0         /* h_new/h <= 6 */
-#define EXPO 0.125          /* 1/8 */
-#define DB_LO 0.1  /* below: grow (0.75 err^-1/8 >= 1) */
-#define DB_HI 0.43 /* above: shrink; between: keep h */
-#define MAX_CONSEC_REJECT 80  /* <= 12 * 80 = 960 calls in one step */
+#define DOP_SAFE 0.75 /* DOP853: 0.9; see the top of the file */
+#define DOP_FAC_MIN (1.0 / 3.0) /* h_new/h >= 1/3 */
+#define DOP_FAC_MAX 6.0         /* h_new/h <= 6 */
+#define DOP_EXPO 0.125          /* 1/8 */
+#define DOP_DB_LO 0.1  /* below: grow (0.75 err^-1/8 >= 1) */
+#define DOP_DB_HI 0.43 /* above: shrink; between: keep h */
+#define DOP_MAX_CONSEC_REJECT 80  /* <= 12 * 80 = 960 calls in one step */
 
 /* --------------------------------------------------------------- layout */
 
-#define MAGIC 8538538.53125 /* exact in binary */
-#define V_Y WS_ODE_V_Y /* k_j is vector j, j = 1..16 (k1 = WS_ODE_V_F0) */
-#define V_YS 17u /* stage state, then y_new */
-#define V_R 18u  /* rcont1..8: vectors 18..25 */
-#define V_SCR 26u
-#define NVEC 27u
+#define DOP_MAGIC 8538538.53125 /* exact in binary */
+#define DOP_V_Y WS_ODE_V_Y /* k_j is vector j, j = 1..16 (k1 = WS_ODE_V_F0) */
+#define DOP_V_YS 17u /* stage state, then y_new */
+#define DOP_V_R 18u  /* rcont1..8: vectors 18..25 */
+#define DOP_V_SCR 26u
+#define DOP_NVEC 27u
 
 /* ---------------------------------------------------------------- step */
 
 /* ys = y + h sum_j a_j k_j over the row r.  Expanded into loops unrolled
  * by the compiler (the rows are constants): each stage becomes a fixed sum,
  * with the same operations in the same order as the loop over the row. */
-WS_ALWAYS_INLINE void stage_state(double *s, size_t n, const row *r, double h)
+WS_ALWAYS_INLINE void dop_stage_state(double *s, size_t n, const dop_row *r, double h)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y);
-    double *ys = ws_ode_vec(s, n, V_YS);
+    const double *y = ws_ode_cvec(s, n, DOP_V_Y);
+    double *ys = ws_ode_vec(s, n, DOP_V_YS);
     size_t i;
     int m;
     for (i = 0; i < n; i++) {
@@ -186,11 +186,11 @@ WS_ALWAYS_INLINE void stage_state(double *s, size_t n, const row *r, double h)
 }
 
 /* Calls f for stage `stage` at ts into k_stage; 0, > 0 (retry) or < 0. */
-static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
+static int dop_call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
                 int *calls)
 {
     (*calls)++;
-    return f(ts, ws_ode_cvec(s, n, V_YS), ws_ode_vec(s, n, stage), user);
+    return f(ts, ws_ode_cvec(s, n, DOP_V_YS), ws_ode_vec(s, n, stage), user);
 }
 
 /* The new solution y + h sum b_j k_j (into ys) and Hairer's error of DOP853
@@ -198,11 +198,11 @@ static int call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage,
  * solution or the error is not finite. */
 static double dop_solution_err(double *s, size_t n, double h, double ah, int *bad)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, 1);
+    const double *y = ws_ode_cvec(s, n, DOP_V_Y), *k1 = ws_ode_cvec(s, n, 1);
     const double *k9 = ws_ode_cvec(s, n, 9), *k12 = ws_ode_cvec(s, n, 12);
-    double *ys = ws_ode_vec(s, n, V_YS);
+    double *ys = ws_ode_vec(s, n, DOP_V_YS);
     const double rtol = s[H_RTOL], atol = s[H_ATOL];
-    const row *b = &A[13];
+    const dop_row *b = &DOP_A[13];
     double err5 = 0.0, err3 = 0.0, deno, err;
     size_t i;
     int m;
@@ -211,9 +211,9 @@ static double dop_solution_err(double *s, size_t n, double h, double ah, int *ba
 #pragma GCC unroll 8
         for (m = 0; m < 8; m++) {
             sb += b->a[m] * ws_ode_cvec(s, n, (unsigned)b->j[m])[i];
-            e5 += ER.a[m] * ws_ode_cvec(s, n, (unsigned)ER.j[m])[i];
+            e5 += DOP_ER.a[m] * ws_ode_cvec(s, n, (unsigned)DOP_ER.j[m])[i];
         }
-        e3 = sb - BHH1 * k1[i] - BHH2 * k9[i] - BHH3 * k12[i];
+        e3 = sb - DOP_BHH1 * k1[i] - DOP_BHH2 * k9[i] - DOP_BHH3 * k12[i];
         ynew = y[i] + h * sb;
         if (!ws_finite(ynew))
             *bad = 1;
@@ -239,28 +239,28 @@ static double dop_solution_err(double *s, size_t n, double h, double ah, int *ba
 static int dop_dense_coeffs(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
                             double t_new, int *calls, int *bad)
 {
-    double *ys = ws_ode_vec(s, n, V_YS), *save = ws_ode_vec(s, n, V_SCR);
+    double *ys = ws_ode_vec(s, n, DOP_V_YS), *save = ws_ode_vec(s, n, DOP_V_SCR);
     size_t i;
     unsigned st;
     int rc = 0;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R), ws_ode_vec(s, n, V_R + 1), ws_ode_vec(s, n, V_R + 2),
-                         ws_ode_vec(s, n, V_R + 3), ws_ode_cvec(s, n, V_Y), ys, ws_ode_cvec(s, n, 1),
+    ws_ode_dense_hermite(ws_ode_vec(s, n, DOP_V_R), ws_ode_vec(s, n, DOP_V_R + 1), ws_ode_vec(s, n, DOP_V_R + 2),
+                         ws_ode_vec(s, n, DOP_V_R + 3), ws_ode_cvec(s, n, DOP_V_Y), ys, ws_ode_cvec(s, n, 1),
                          ws_ode_cvec(s, n, 13), h, n);
     for (i = 0; i < n; i++)
         save[i] = ys[i];
     for (st = 14; st <= 16 && rc == 0; st++) {
-        stage_state(s, n, &A[st], h);
-        rc = call(f, user, s, n, st, ws_ode_stage_t(t, C[st], h, t_new), calls);
+        dop_stage_state(s, n, &DOP_A[st], h);
+        rc = dop_call(f, user, s, n, st, ws_ode_stage_t(t, DOP_C[st], h, t_new), calls);
     }
     if (rc == 0) {
         int r;
         for (r = 0; r < 4; r++) {
-            double *rc5 = ws_ode_vec(s, n, V_R + 4 + (unsigned)r);
+            double *rc5 = ws_ode_vec(s, n, DOP_V_R + 4 + (unsigned)r);
             for (i = 0; i < n; i++) {
                 double acc = 0.0;
                 int m;
                 for (m = 0; m < 12; m++)
-                    acc += D[r][m] * ws_ode_cvec(s, n, (unsigned)DJ[m])[i];
+                    acc += DOP_D[r][m] * ws_ode_cvec(s, n, (unsigned)DOP_DJ[m])[i];
                 rc5[i] = h * acc;
                 if (!ws_finite(rc5[i]))
                     *bad = 1;
@@ -289,12 +289,12 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc_trial != WHEELSET_OK)
             return rc_trial;
 
-        /* stages 2..12, unrolled: A[st] is then a constant row (gcc and clang
+        /* stages 2..12, unrolled: DOP_A[st] is then a constant row (gcc and clang
          * honour the pragma; another compiler keeps the loops) */
 #pragma GCC unroll 11
         for (st = 2; st <= 12; st++) {
-            stage_state(s, n, &A[st], h);
-            rc = call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, C[st], h, t_new),
+            dop_stage_state(s, n, &DOP_A[st], h);
+            rc = dop_call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, DOP_C[st], h, t_new),
                       &calls);
             if (rc != 0)
                 break;
@@ -303,7 +303,7 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             err = dop_solution_err(s, n, h, tr.ah, &bad);
             if (!bad && err <= 1.0) {
                 /* f at the new point: next k1 (FSAL); failure rejects */
-                rc = call(f, user, s, n, 13, t_new, &calls);
+                rc = dop_call(f, user, s, n, 13, t_new, &calls);
                 if (rc == 0 && !ws_all_finite(ws_ode_cvec(s, n, 13), n))
                     bad = 1;
             }
@@ -317,15 +317,15 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc == 0 && !bad && err <= 1.0) {
             /* accepted: keep h inside the dead band */
             double hnew = h;
-            if (!(err >= DB_LO && err <= DB_HI))
-                hnew = ws_ode_resize(h, pow(err, EXPO) / SAFE, 1.0 / FAC_MAX, 1.0 / FAC_MIN);
-            ws_ode_accept(s, n, &tr, V_YS, 13, hnew);
+            if (!(err >= DOP_DB_LO && err <= DOP_DB_HI))
+                hnew = ws_ode_resize(h, pow(err, DOP_EXPO) / DOP_SAFE, 1.0 / DOP_FAC_MAX, 1.0 / DOP_FAC_MIN);
+            ws_ode_accept(s, n, &tr, DOP_V_YS, 13, hnew);
             return WHEELSET_OK;
         }
 
         /* rejected: err > 1, non-finite, or f asked for a smaller step */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, EXPO) / SAFE : 0.0, 1.0 / FAC_MIN,
-                           FAC_MIN, MAX_CONSEC_REJECT);
+        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, DOP_EXPO) / DOP_SAFE : 0.0, 1.0 / DOP_FAC_MIN,
+                           DOP_FAC_MIN, DOP_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
     }
@@ -337,15 +337,15 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
 static double dop_dense(const double *s, size_t n, size_t i, double th)
 {
     const double th1 = 1.0 - th;
-    const double r1 = ws_ode_cvec(s, n, V_R)[i], r2 = ws_ode_cvec(s, n, V_R + 1)[i];
-    const double r3 = ws_ode_cvec(s, n, V_R + 2)[i], r4 = ws_ode_cvec(s, n, V_R + 3)[i];
-    const double r5 = ws_ode_cvec(s, n, V_R + 4)[i], r6 = ws_ode_cvec(s, n, V_R + 5)[i];
-    const double r7 = ws_ode_cvec(s, n, V_R + 6)[i], r8 = ws_ode_cvec(s, n, V_R + 7)[i];
+    const double r1 = ws_ode_cvec(s, n, DOP_V_R)[i], r2 = ws_ode_cvec(s, n, DOP_V_R + 1)[i];
+    const double r3 = ws_ode_cvec(s, n, DOP_V_R + 2)[i], r4 = ws_ode_cvec(s, n, DOP_V_R + 3)[i];
+    const double r5 = ws_ode_cvec(s, n, DOP_V_R + 4)[i], r6 = ws_ode_cvec(s, n, DOP_V_R + 5)[i];
+    const double r7 = ws_ode_cvec(s, n, DOP_V_R + 6)[i], r8 = ws_ode_cvec(s, n, DOP_V_R + 7)[i];
     const double conpar = r5 + th * (r6 + th1 * (r7 + th * r8));
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * conpar)));
 }
 
-static const ws_ode_method DOP853 = { MAGIC, NVEC, V_YS, V_R, V_SCR, 0.125, dop_step, dop_dense };
+static const ws_ode_method DOP853 = { DOP_MAGIC, DOP_NVEC, DOP_V_YS, DOP_V_R, DOP_V_SCR, 0.125, dop_step, dop_dense };
 
 /* ------------------------------------------------------------------ API */
 

@@ -18,28 +18,28 @@
 #include <float.h>
 #include <stdint.h>
 
-#define DEFAULT_MAX_STEPS 10000000.0
-#define DEFAULT_TOL 1e-6
-#define EVENT_SAMPLES 8
+#define ODE_DEFAULT_MAX_STEPS 10000000.0
+#define ODE_DEFAULT_TOL 1e-6
+#define ODE_EVENT_SAMPLES 8
 
-#define N_MAX_EXACT 4503599627370496.0   /* 2^52 */
-#define COUNT_MAX 9007199254740992.0     /* 2^53: counters are exact below */
+#define ODE_N_MAX_EXACT 4503599627370496.0   /* 2^52 */
+#define ODE_COUNT_MAX 9007199254740992.0     /* 2^53: counters are exact below */
 
 size_t ws_ode_work_len(const ws_ode_method *m, size_t n)
 {
-    if (n == 0 || n > (SIZE_MAX - (size_t)WS_ODE_HDR) / m->nvec || (double)n > N_MAX_EXACT)
+    if (n == 0 || n > (SIZE_MAX - (size_t)WS_ODE_HDR) / m->nvec || (double)n > ODE_N_MAX_EXACT)
         return 0;
     return (size_t)WS_ODE_HDR + m->nvec * n;
 }
 
 /* ---------------------------------------------------------- the state */
 
-static int is_count(double x)
+static int ode_is_count(double x)
 {
-    return x >= 0.0 && x <= COUNT_MAX && x == floor(x);
+    return x >= 0.0 && x <= ODE_COUNT_MAX && x == floor(x);
 }
 
-static int is_flag(double x)
+static int ode_is_flag(double x)
 {
     return x == 0.0 || x == 1.0;
 }
@@ -54,14 +54,14 @@ static int is_flag(double x)
  * top 53 bits, stored as the exact double of an integer below 2^53.  The 19
  * mixes are independent of each other (about 20 ns).  Not a defence against
  * a caller who recomputes it (the layout is private), only against damage. */
-static uint64_t bits(double x)
+static uint64_t ode_bits(double x)
 {
     union { double d; uint64_t u; } v;
     v.d = x;
     return v.u;
 }
 
-static uint64_t mix64(uint64_t x)
+static uint64_t ode_mix64(uint64_t x)
 {
     x ^= x >> 31;
     x *= UINT64_C(0xBF58476D1CE4E5B9);
@@ -71,34 +71,34 @@ static uint64_t mix64(uint64_t x)
     return x;
 }
 
-static double check_word(const double *s)
+static double ode_check_word(const double *s)
 {
     uint64_t sum = 0;
     unsigned i;
     for (i = 0; i < (unsigned)H_CHECK; i++)
-        sum += mix64(bits(s[i]) + (uint64_t)(i + 1u) * UINT64_C(0x9E3779B97F4A7C15));
-    return (double)(mix64(sum) >> 11);
+        sum += ode_mix64(ode_bits(s[i]) + (uint64_t)(i + 1u) * UINT64_C(0x9E3779B97F4A7C15));
+    return (double)(ode_mix64(sum) >> 11);
 }
 
 /* Writes the check word: after every change of the header. */
-static void seal(double *s)
+static void ode_seal(double *s)
 {
-    s[H_CHECK] = check_word(s);
+    s[H_CHECK] = ode_check_word(s);
 }
 
 /* n of a state written by ws_ode_init for method m, or 0 when s is not
  * such a state: the magic number is not m's, the check word does not match
  * (bit for bit) the header, or a header field is outside its range (ode.h),
  * e.g. caller memory overwritten.  Once per public call. */
-static size_t state_n(const ws_ode_method *m, const double *s)
+static size_t ode_state_n(const ws_ode_method *m, const double *s)
 {
     double dn;
     if (!s || s[H_MAGIC] != m->magic)
         return 0; /* nothing else is read: s may be shorter than a header */
-    if (bits(check_word(s)) != bits(s[H_CHECK]))
+    if (ode_bits(ode_check_word(s)) != ode_bits(s[H_CHECK]))
         return 0;
     dn = s[H_N];
-    if (!(dn >= 1.0 && dn <= N_MAX_EXACT) || dn != floor(dn))
+    if (!(dn >= 1.0 && dn <= ODE_N_MAX_EXACT) || dn != floor(dn))
         return 0;
     if (!ws_finite(s[H_T]) || !ws_finite(s[H_TPREV]) || !ws_finite(s[H_TEND])
         || !ws_finite(s[H_H]) || !ws_finite(s[H_HLAST]))
@@ -111,41 +111,41 @@ static size_t state_n(const ws_ode_method *m, const double *s)
     if (!(s[H_MAXSTEPS] >= 1.0 && s[H_MAXSTEPS] <= (double)SIZE_MAX)
         || s[H_MAXSTEPS] != floor(s[H_MAXSTEPS]))
         return 0;
-    if (!is_count(s[H_NFEV]) || !is_count(s[H_NACC]) || !is_count(s[H_NREJ]))
+    if (!ode_is_count(s[H_NFEV]) || !ode_is_count(s[H_NACC]) || !ode_is_count(s[H_NREJ]))
         return 0;
     if (!(s[H_ERROLD] >= WS_ODE_ERR_OLD_MIN2 && s[H_ERROLD] <= 1.0))
         return 0;
-    if (!is_flag(s[H_REJECTED]) || !is_flag(s[H_DENSE]) || !is_flag(s[H_HAVESTEP]))
+    if (!ode_is_flag(s[H_REJECTED]) || !ode_is_flag(s[H_DENSE]) || !ode_is_flag(s[H_HAVESTEP]))
         return 0;
     return (size_t)dn;
 }
 
 /* A counter of a valid state as a size_t, saturated (a 32-bit size_t). */
-static size_t count_size(double x)
+static size_t ode_count_size(double x)
 {
     return x >= (double)SIZE_MAX ? SIZE_MAX : (size_t)x;
 }
 
-#define FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
+#define ODE_FITS(p, type, field) ((p)->size >= offsetof(type, field) + sizeof((p)->field))
 
 /* A non-NULL stats must cover its first field (nfev): a size left 0 is a
  * mistake, not a request for nothing. */
-static int stats_ok(const wheelset_rk45_stats *st)
+static int ode_stats_ok(const wheelset_rk45_stats *st)
 {
-    return !st || FITS(st, wheelset_rk45_stats, nfev);
+    return !st || ODE_FITS(st, wheelset_rk45_stats, nfev);
 }
 
-static void write_stats(const double *s, wheelset_rk45_stats *st)
+static void ode_write_stats(const double *s, wheelset_rk45_stats *st)
 {
     if (!st)
         return;
-    if (FITS(st, wheelset_rk45_stats, nfev))
-        st->nfev = count_size(s[H_NFEV]);
-    if (FITS(st, wheelset_rk45_stats, naccept))
-        st->naccept = count_size(s[H_NACC]);
-    if (FITS(st, wheelset_rk45_stats, nreject))
-        st->nreject = count_size(s[H_NREJ]);
-    if (FITS(st, wheelset_rk45_stats, h_last))
+    if (ODE_FITS(st, wheelset_rk45_stats, nfev))
+        st->nfev = ode_count_size(s[H_NFEV]);
+    if (ODE_FITS(st, wheelset_rk45_stats, naccept))
+        st->naccept = ode_count_size(s[H_NACC]);
+    if (ODE_FITS(st, wheelset_rk45_stats, nreject))
+        st->nreject = ode_count_size(s[H_NREJ]);
+    if (ODE_FITS(st, wheelset_rk45_stats, h_last))
         st->h_last = s[H_HLAST];
 }
 
@@ -160,29 +160,29 @@ typedef struct ode_cfg {
  * which would silently drop every option), a tolerance <= 0 or non-finite,
  * an h_init, h_min or h_max < 0 or non-finite (also +Inf), or
  * h_min > h_max > 0. */
-static int read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
+static int ode_read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
 {
     double h_max = 0.0;
-    c->rtol = DEFAULT_TOL;
-    c->atol = DEFAULT_TOL;
+    c->rtol = ODE_DEFAULT_TOL;
+    c->atol = ODE_DEFAULT_TOL;
     c->h_init = 0.0;
     c->h_min = 0.0;
     c->h_max = HUGE_VAL;
-    c->max_steps = DEFAULT_MAX_STEPS;
+    c->max_steps = ODE_DEFAULT_MAX_STEPS;
     if (!o)
         return WHEELSET_OK;
-    if (!FITS(o, wheelset_rk45_opts, rtol))
+    if (!ODE_FITS(o, wheelset_rk45_opts, rtol))
         return WHEELSET_EINVAL;
     c->rtol = o->rtol;
-    if (FITS(o, wheelset_rk45_opts, atol))
+    if (ODE_FITS(o, wheelset_rk45_opts, atol))
         c->atol = o->atol;
-    if (FITS(o, wheelset_rk45_opts, h_init))
+    if (ODE_FITS(o, wheelset_rk45_opts, h_init))
         c->h_init = o->h_init;
-    if (FITS(o, wheelset_rk45_opts, h_min))
+    if (ODE_FITS(o, wheelset_rk45_opts, h_min))
         c->h_min = o->h_min;
-    if (FITS(o, wheelset_rk45_opts, h_max))
+    if (ODE_FITS(o, wheelset_rk45_opts, h_max))
         h_max = o->h_max;
-    if (FITS(o, wheelset_rk45_opts, max_steps) && o->max_steps != 0)
+    if (ODE_FITS(o, wheelset_rk45_opts, max_steps) && o->max_steps != 0)
         c->max_steps = (double)o->max_steps;
     if (!(h_max == 0.0 || (ws_finite(h_max) && h_max > 0.0)))
         return WHEELSET_EINVAL;
@@ -200,7 +200,7 @@ static int read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
 /* Hairer's starting step (HNW I, II.4) with RMS norms and the method's
  * exponent; uses the vectors F1 and ys.  Returns the signed step, or 0.0
  * with *rc set on a callback stop. */
-static double initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n,
+static double ode_initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n,
                            double *s, int *rc)
 {
     const double *y = ws_ode_cvec(s, n, WS_ODE_V_Y), *f0 = ws_ode_cvec(s, n, WS_ODE_V_F0);
@@ -261,7 +261,7 @@ static double initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, s
 /* Writes a state at (t0, y0) towards t_end into s (dense: keep the dense
  * output, for the stepping interface); f(t0, y0) and the starting step
  * unless t_end == t0. */
-static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
+static int ode_start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
                  const double *y0, double t_end, const wheelset_rk45_opts *opts, double *s,
                  int dense)
 {
@@ -275,7 +275,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
         return WHEELSET_EINVAL;
     if (!ws_all_finite(y0, n))
         return WHEELSET_EINVAL;
-    if (read_opts(opts, &c) != WHEELSET_OK)
+    if (ode_read_opts(opts, &c) != WHEELSET_OK)
         return WHEELSET_EINVAL;
 
     s[H_MAGIC] = 0.0; /* not usable until the end */
@@ -313,7 +313,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
             h = fmin(fmin(c.h_init, c.h_max), ws_ode_absdiff(t_end, t0));
             h = t_end > t0 ? h : -h;
         } else {
-            h = initial_step(m, f, user, n, s, &rc);
+            h = ode_initial_step(m, f, user, n, s, &rc);
             if (rc != WHEELSET_OK)
                 return rc;
         }
@@ -325,7 +325,7 @@ static int start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
             f0[i] = 0.0;
     }
     s[H_MAGIC] = m->magic;
-    seal(s);
+    ode_seal(s);
     return WHEELSET_OK;
 }
 
@@ -338,12 +338,12 @@ int ws_ode_init(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, do
         state[H_MAGIC] = 0.0; /* unusable after any error */
     if (need == 0 || state_len < need)
         return WHEELSET_EINVAL;
-    return start(m, f, user, n, t0, y0, t_end, opts, state, 1);
+    return ode_start(m, f, user, n, t0, y0, t_end, opts, state, 1);
 }
 
 /* ------------------------------------------------- driver and stepping */
 
-static void copy(double *dst, const double *src, size_t n)
+static void ode_copy(double *dst, const double *src, size_t n)
 {
     size_t i;
     for (i = 0; i < n; i++)
@@ -357,9 +357,9 @@ typedef struct ode_stop {
     int direction;
 } ode_stop;
 
-static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
+static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
                    double t, double *val);
-static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
                         void *user, int direction, double ta, double *ga, int *found,
                         double *t_root);
 
@@ -367,20 +367,20 @@ static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_ev
  * state keeps the dense output, g is evaluated at the start point and
  * searched in every accepted step; WHEELSET_EVENT with *t, y at the first
  * root) or without. */
-static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
+static int ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
                  double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
                  double *work, wheelset_rk45_stats *stats)
 {
     double ga = 0.0, root = 0.0;
     int rc, found = 0;
 
-    if (!t || !y || !work || !stats_ok(stats) || (stop && !stop->g))
+    if (!t || !y || !work || !ode_stats_ok(stats) || (stop && !stop->g))
         return WHEELSET_EINVAL;
-    rc = start(m, f, user, n, *t, y, t_end, opts, work, stop != NULL);
+    rc = ode_start(m, f, user, n, *t, y, t_end, opts, work, stop != NULL);
     if (rc == WHEELSET_EINVAL)
         return rc;
     if (rc == WHEELSET_OK && stop && work[H_T] != t_end)
-        rc = event_g(m, work, n, stop->g, stop->user, work[H_T], &ga);
+        rc = ode_event_g(m, work, n, stop->g, stop->user, work[H_T], &ga);
     if (rc == WHEELSET_OK) {
         const ws_ode_step_fn step = m->fn_step;
         while (work[H_T] != t_end) {
@@ -389,7 +389,7 @@ static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
                 break;
             if (stop) {
                 /* ga: g at the start of the step, then at its end */
-                rc = event_search(m, work, n, stop->g, stop->user, stop->direction,
+                rc = ode_event_search(m, work, n, stop->g, stop->user, stop->direction,
                                   work[H_TPREV], &ga, &found, &root);
                 if (rc != WHEELSET_OK || found)
                     break;
@@ -398,14 +398,14 @@ static int drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     }
     if (found) {
         *t = root;
-        copy(y, ws_ode_cvec(work, n, m->v_scr), n); /* the interpolant at the root */
-        write_stats(work, stats);
+        ode_copy(y, ws_ode_cvec(work, n, m->v_scr), n); /* the interpolant at the root */
+        ode_write_stats(work, stats);
         return WHEELSET_EVENT;
     }
     /* the last accepted point, also on failure */
     *t = work[H_T];
-    copy(y, ws_ode_cvec(work, n, WS_ODE_V_Y), n);
-    write_stats(work, stats);
+    ode_copy(y, ws_ode_cvec(work, n, WS_ODE_V_Y), n);
+    ode_write_stats(work, stats);
     return rc;
 }
 
@@ -413,7 +413,7 @@ int ws_ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
                  double t_end, double *y, const wheelset_rk45_opts *opts, double *work,
                  wheelset_rk45_stats *stats)
 {
-    return drive(m, f, user, n, t, t_end, y, opts, NULL, work, stats);
+    return ode_drive(m, f, user, n, t, t_end, y, opts, NULL, work, stats);
 }
 
 int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
@@ -424,13 +424,13 @@ int ws_ode_until(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, d
     stop.g = g;
     stop.user = g_user;
     stop.direction = direction;
-    return drive(m, f, user, n, t, t_end, y, opts, &stop, work, stats);
+    return ode_drive(m, f, user, n, t, t_end, y, opts, &stop, work, stats);
 }
 
 int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *state, double *t,
                 double *y)
 {
-    size_t n = state_n(m, state);
+    size_t n = ode_state_n(m, state);
     int rc;
     if (n == 0 || !f || !ws_rhs_len_ok(f, n))
         return WHEELSET_EINVAL;
@@ -442,22 +442,22 @@ int ws_ode_step(const ws_ode_method *m, wheelset_rhs f, void *user, double *stat
             return WHEELSET_EINVAL;
     }
     rc = m->fn_step(f, user, n, state);
-    seal(state); /* the step changed the header, also on failure */
+    ode_seal(state); /* the step changed the header, also on failure */
     if (rc != WHEELSET_OK)
         return rc;
     if (t)
         *t = state[H_T];
     if (y)
-        copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
+        ode_copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
     return WHEELSET_OK;
 }
 
 int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y,
                wheelset_rk45_stats *stats)
 {
-    size_t n = state_n(m, state);
+    size_t n = ode_state_n(m, state);
     const double *yv;
-    if (n == 0 || !stats_ok(stats))
+    if (n == 0 || !ode_stats_ok(stats))
         return WHEELSET_EINVAL;
     yv = ws_ode_cvec(state, n, WS_ODE_V_Y);
     if (!ws_all_finite(yv, n))
@@ -465,14 +465,14 @@ int ws_ode_get(const ws_ode_method *m, const double *state, double *t, double *y
     if (t)
         *t = state[H_T];
     if (y)
-        copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
-    write_stats(state, stats);
+        ode_copy(y, ws_ode_cvec(state, n, WS_ODE_V_Y), n);
+    ode_write_stats(state, stats);
     return WHEELSET_OK;
 }
 
 int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start, double *t_end)
 {
-    if (state_n(m, state) == 0)
+    if (ode_state_n(m, state) == 0)
         return WHEELSET_EINVAL;
     /* H_TPREV is the current t before any step */
     if (t_start)
@@ -485,14 +485,14 @@ int ws_ode_interval(const ws_ode_method *m, const double *state, double *t_start
 /* -------------------------------------------------------- dense output */
 
 /* The interpolant of the last step at t (inside it; the end points exactly). */
-static void dense_eval(const ws_ode_method *m, const double *s, size_t n, double t, double *out)
+static void ode_dense_eval(const ws_ode_method *m, const double *s, size_t n, double t, double *out)
 {
     const double tp = s[H_TPREV], tc = s[H_T];
     size_t i;
     if (t == tc || s[H_HAVESTEP] == 0.0) {
-        copy(out, ws_ode_cvec(s, n, WS_ODE_V_Y), n);
+        ode_copy(out, ws_ode_cvec(s, n, WS_ODE_V_Y), n);
     } else if (t == tp) {
-        copy(out, ws_ode_cvec(s, n, m->v_r1), n);
+        ode_copy(out, ws_ode_cvec(s, n, m->v_r1), n);
     } else {
         const double th = (t - tp) / (tc - tp);
         for (i = 0; i < n; i++)
@@ -501,7 +501,7 @@ static void dense_eval(const ws_ode_method *m, const double *s, size_t n, double
 }
 
 /* 1 when t lies in the closed last step (or equals t when there is none). */
-static int in_last_step(const double *s, double t)
+static int ode_in_last_step(const double *s, double t)
 {
     const double tp = s[H_TPREV], tc = s[H_T];
     if (s[H_HAVESTEP] == 0.0 || s[H_DENSE] == 0.0)
@@ -511,8 +511,8 @@ static int in_last_step(const double *s, double t)
 
 int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *y)
 {
-    size_t n = state_n(m, state), i;
-    if (n == 0 || !y || !ws_finite(t) || !in_last_step(state, t))
+    size_t n = ode_state_n(m, state), i;
+    if (n == 0 || !y || !ws_finite(t) || !ode_in_last_step(state, t))
         return WHEELSET_EINVAL;
     /* first pass: check, so that y stays untouched on failure (the end
      * points too: vectors of a damaged state may hold anything) */
@@ -528,25 +528,25 @@ int ws_ode_dense(const ws_ode_method *m, const double *state, double t, double *
             if (!ws_finite(m->fn_dense(state, n, i, th)))
                 return WHEELSET_EDOMAIN;
     }
-    dense_eval(m, state, n, t, y);
+    ode_dense_eval(m, state, n, t, y);
     return WHEELSET_OK;
 }
 
 /* -------------------------------------------------------------- events */
 
-static int sgn(double g)
+static int ode_sgn(double g)
 {
     return (g > 0.0) - (g < 0.0);
 }
 
 /* g on the interpolant at t; EDOMAIN when the interpolant is not finite,
  * ECALLBACK for a non-zero return or a non-finite value. */
-static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
+static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
                    double t, double *val)
 {
     double *scr = ws_ode_vec(s, n, m->v_scr);
     double v = 0.0;
-    dense_eval(m, s, n, t, scr);
+    ode_dense_eval(m, s, n, t, scr);
     if (!ws_all_finite(scr, n))
         return WHEELSET_EDOMAIN;
     if (g(t, scr, &v, user) != 0 || !ws_finite(v))
@@ -558,11 +558,11 @@ static int event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g
 /* Root of g in (lo, hi], g(lo) of sign slo != 0, g(hi) of the other sign or
  * 0: Illinois (modified regula falsi) with a bisection safeguard.  Returns
  * the end of the final bracket on the far side of the sign change. */
-static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+static int ode_event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
                         void *user, double lo, double glo, double hi, double ghi, double *root)
 {
     const double scale = fabs(s[H_T] - s[H_TPREV]);
-    const int slo = sgn(glo);
+    const int slo = ode_sgn(glo);
     int side = 0, it;
     double width_old = fabs(hi - lo);
     for (it = 0; it < 200 && ghi != 0.0; it++) {
@@ -581,10 +581,10 @@ static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_ev
             mid = lo + 0.5 * (hi - lo);
         if (mid == lo || mid == hi)
             break; /* adjacent doubles */
-        rc = event_g(m, s, n, g, user, mid, &gm);
+        rc = ode_event_g(m, s, n, g, user, mid, &gm);
         if (rc != WHEELSET_OK)
             return rc;
-        if (sgn(gm) == slo) {
+        if (ode_sgn(gm) == slo) {
             lo = mid;
             glo = gm;
             if (side == -1)
@@ -607,32 +607,32 @@ static int event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_ev
  * *found = 1, *t_root and the interpolant at it in the scratch vector v_scr,
  * or *found = 0 and *ga = g at the end of the step.  One pass of
  * EVENT_SAMPLES samples, then the refinement. */
-static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
+static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
                         void *user, int direction, double ta, double *ga, int *found,
                         double *t_root)
 {
     const double tp = s[H_TPREV], tc = s[H_T], dir = tc > tp ? 1.0 : -1.0;
     double gta = *ga, root;
-    int sa = sgn(gta), rc;
+    int sa = ode_sgn(gta), rc;
     size_t j;
-    for (j = 1; j <= EVENT_SAMPLES; j++) {
-        double tb = j == EVENT_SAMPLES ? tc
-                                       : tp + (tc - tp) * ((double)j / (double)EVENT_SAMPLES);
+    for (j = 1; j <= ODE_EVENT_SAMPLES; j++) {
+        double tb = j == ODE_EVENT_SAMPLES ? tc
+                                       : tp + (tc - tp) * ((double)j / (double)ODE_EVENT_SAMPLES);
         double gb;
         int sb;
         if (dir * (tb - ta) <= 0.0)
             continue;
-        rc = event_g(m, s, n, g, user, tb, &gb);
+        rc = ode_event_g(m, s, n, g, user, tb, &gb);
         if (rc != WHEELSET_OK)
             return rc;
-        sb = sgn(gb);
+        sb = ode_sgn(gb);
         if (sa != 0 && sb != sa) {
             int crossing = sa < 0 ? 1 : -1;
             if (direction == 0 || (direction > 0) == (crossing > 0)) {
-                rc = event_refine(m, s, n, g, user, ta, gta, tb, gb, &root);
+                rc = ode_event_refine(m, s, n, g, user, ta, gta, tb, gb, &root);
                 if (rc != WHEELSET_OK)
                     return rc;
-                dense_eval(m, s, n, root, ws_ode_vec(s, n, m->v_scr));
+                ode_dense_eval(m, s, n, root, ws_ode_vec(s, n, m->v_scr));
                 *t_root = root;
                 *found = 1;
                 return WHEELSET_OK;
@@ -650,7 +650,7 @@ static int event_search(const ws_ode_method *m, double *s, size_t n, wheelset_ev
 int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *user,
                  int direction, double t_after, int *found, double *t_root, double *y_root)
 {
-    size_t n = state_n(m, state);
+    size_t n = ode_state_n(m, state);
     double tp, tc, dir, ta, ga, root = 0.0;
     int rc, fnd = 0;
 
@@ -670,13 +670,13 @@ int ws_ode_event(const ws_ode_method *m, double *state, wheelset_event g, void *
         *found = 0;
         return WHEELSET_OK;
     }
-    rc = event_g(m, state, n, g, user, ta, &ga);
+    rc = ode_event_g(m, state, n, g, user, ta, &ga);
     if (rc == WHEELSET_OK)
-        rc = event_search(m, state, n, g, user, direction, ta, &ga, &fnd, &root);
+        rc = ode_event_search(m, state, n, g, user, direction, ta, &ga, &fnd, &root);
     if (rc != WHEELSET_OK)
         return rc;
     if (fnd) {
-        copy(y_root, ws_ode_cvec(state, n, m->v_scr), n);
+        ode_copy(y_root, ws_ode_cvec(state, n, m->v_scr), n);
         *t_root = root;
     }
     *found = fnd;

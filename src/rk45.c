@@ -25,78 +25,78 @@
 
 /* ------------------------------------------------------------ tableau */
 
-#define C2 (1.0 / 5.0)
-#define C3 (3.0 / 10.0)
-#define C4 (4.0 / 5.0)
-#define C5 (8.0 / 9.0)
-#define A21 (1.0 / 5.0)
-#define A31 (3.0 / 40.0)
-#define A32 (9.0 / 40.0)
-#define A41 (44.0 / 45.0)
-#define A42 (-56.0 / 15.0)
-#define A43 (32.0 / 9.0)
-#define A51 (19372.0 / 6561.0)
-#define A52 (-25360.0 / 2187.0)
-#define A53 (64448.0 / 6561.0)
-#define A54 (-212.0 / 729.0)
-#define A61 (9017.0 / 3168.0)
-#define A62 (-355.0 / 33.0)
-#define A63 (46732.0 / 5247.0)
-#define A64 (49.0 / 176.0)
-#define A65 (-5103.0 / 18656.0)
-#define A71 (35.0 / 384.0)
-#define A73 (500.0 / 1113.0)
-#define A74 (125.0 / 192.0)
-#define A75 (-2187.0 / 6784.0)
-#define A76 (11.0 / 84.0)
+#define RK45_C2 (1.0 / 5.0)
+#define RK45_C3 (3.0 / 10.0)
+#define RK45_C4 (4.0 / 5.0)
+#define RK45_C5 (8.0 / 9.0)
+#define RK45_A21 (1.0 / 5.0)
+#define RK45_A31 (3.0 / 40.0)
+#define RK45_A32 (9.0 / 40.0)
+#define RK45_A41 (44.0 / 45.0)
+#define RK45_A42 (-56.0 / 15.0)
+#define RK45_A43 (32.0 / 9.0)
+#define RK45_A51 (19372.0 / 6561.0)
+#define RK45_A52 (-25360.0 / 2187.0)
+#define RK45_A53 (64448.0 / 6561.0)
+#define RK45_A54 (-212.0 / 729.0)
+#define RK45_A61 (9017.0 / 3168.0)
+#define RK45_A62 (-355.0 / 33.0)
+#define RK45_A63 (46732.0 / 5247.0)
+#define RK45_A64 (49.0 / 176.0)
+#define RK45_A65 (-5103.0 / 18656.0)
+#define RK45_A71 (35.0 / 384.0)
+#define RK45_A73 (500.0 / 1113.0)
+#define RK45_A74 (125.0 / 192.0)
+#define RK45_A75 (-2187.0 / 6784.0)
+#define RK45_A76 (11.0 / 84.0)
 /* e = b(5th order) - b(4th order) */
-#define E1 (71.0 / 57600.0)
-#define E3 (-71.0 / 16695.0)
-#define E4 (71.0 / 1920.0)
-#define E5 (-17253.0 / 339200.0)
-#define E6 (22.0 / 525.0)
-#define E7 (-1.0 / 40.0)
+#define RK45_E1 (71.0 / 57600.0)
+#define RK45_E3 (-71.0 / 16695.0)
+#define RK45_E4 (71.0 / 1920.0)
+#define RK45_E5 (-17253.0 / 339200.0)
+#define RK45_E6 (22.0 / 525.0)
+#define RK45_E7 (-1.0 / 40.0)
 /* Shampine's dense output */
-#define D1 (-12715105075.0 / 11282082432.0)
-#define D3 (87487479700.0 / 32700410799.0)
-#define D4 (-10690763975.0 / 1880347072.0)
-#define D5 (701980252875.0 / 199316789632.0)
-#define D6 (-1453857185.0 / 822651844.0)
-#define D7 (69997945.0 / 29380423.0)
+#define RK45_D1 (-12715105075.0 / 11282082432.0)
+#define RK45_D3 (87487479700.0 / 32700410799.0)
+#define RK45_D4 (-10690763975.0 / 1880347072.0)
+#define RK45_D5 (701980252875.0 / 199316789632.0)
+#define RK45_D6 (-1453857185.0 / 822651844.0)
+#define RK45_D7 (69997945.0 / 29380423.0)
 
 /* ------------------------------------------------------- controller */
 
-#define PI_BETA 0.04
-#define PI_EXPO1 (0.2 - 0.75 * PI_BETA) /* exponent of err */
-#define SAFE 0.9
-#define FAC_MIN 0.2   /* h_new/h >= 0.2 */
-#define FAC_MAX 10.0  /* h_new/h <= 10 */
+#define RK45_PI_BETA 0.04
+#define RK45_PI_EXPO1 (0.2 - 0.75 * RK45_PI_BETA) /* exponent of err */
+#define RK45_SAFE 0.9
+#define RK45_FAC_MIN 0.2   /* h_new/h >= 0.2 */
+#define RK45_FAC_MAX 10.0  /* h_new/h <= 10 */
 /* Dead band: an accepted step with err in [DB_LO, DB_HI] keeps h (no pow).
  * With err = err_old the PI factor 0.9 err^-0.13 is 1 at err = 0.445 and
  * 1.2 at err = 0.11. Squared, since the code works with err^2. */
-#define DB_LO2 (0.11 * 0.11)
-#define DB_HI2 (0.445 * 0.445)
-#define MAX_CONSEC_REJECT 150  /* <= 6 * 150 = 900 RHS calls in one step */
+#define RK45_DB_LO2 (0.11 * 0.11)
+#define RK45_DB_HI2 (0.445 * 0.445)
+#define RK45_MAX_CONSEC_REJECT 150  /* <= 6 * 150 = 900 RHS calls in one step */
 
 /* --------------------------------------------------------- layout */
 
-#define MAGIC 1234567.890625 /* exact in binary */
-#define NVEC 16u
-#define V_Y WS_ODE_V_Y
-#define V_K1 WS_ODE_V_F0 /* f(t, y): FSAL */
-#define V_K2 WS_ODE_V_F1
-#define V_K3 3u
-#define V_K4 4u
-#define V_K5 5u
-#define V_K6 6u
-#define V_K7 7u
-#define V_YS 8u  /* stage state, then y_new */
-#define V_R1 9u  /* dense output coefficients rcont1..5 */
-#define V_R2 10u
-#define V_R3 11u
-#define V_R4 12u
-#define V_R5 13u
-#define V_SCR 14u /* scratch of the event search */
+#define RK45_MAGIC 1234567.890625 /* exact in binary */
+#define RK45_NVEC 16u
+#define RK45_V_Y WS_ODE_V_Y
+#define RK45_V_K1 WS_ODE_V_F0 /* f(t, y): FSAL */
+#define RK45_V_K2 WS_ODE_V_F1
+#define RK45_V_K3 3u
+#define RK45_V_K4 4u
+#define RK45_V_K5 5u
+#define RK45_V_K6 6u
+#define RK45_V_K7 7u
+#define RK45_V_YS 8u  /* stage state, then y_new */
+#define RK45_V_R1 9u  /* dense output coefficients rcont1..5 */
+#define RK45_V_R2 10u
+#define RK45_V_R3 11u
+#define RK45_V_R4 12u
+#define RK45_V_R5 13u
+#define RK45_V_SCR 14u /* scratch of the event search */
 /* vector 15 is not used (the layout keeps its documented 16 vectors) */
 
 /* -------------------------------------------------------------- step */
@@ -118,48 +118,48 @@
 static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h, double t,
                        double t_new, int *calls, int *bad)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *k1 = ws_ode_cvec(s, n, V_K1);
-    double *k2 = ws_ode_vec(s, n, V_K2), *k3 = ws_ode_vec(s, n, V_K3);
-    double *k4 = ws_ode_vec(s, n, V_K4), *k5 = ws_ode_vec(s, n, V_K5);
-    double *k6 = ws_ode_vec(s, n, V_K6), *k7 = ws_ode_vec(s, n, V_K7);
-    double *ys = ws_ode_vec(s, n, V_YS);
+    const double *y = ws_ode_cvec(s, n, RK45_V_Y), *k1 = ws_ode_cvec(s, n, RK45_V_K1);
+    double *k2 = ws_ode_vec(s, n, RK45_V_K2), *k3 = ws_ode_vec(s, n, RK45_V_K3);
+    double *k4 = ws_ode_vec(s, n, RK45_V_K4), *k5 = ws_ode_vec(s, n, RK45_V_K5);
+    double *k6 = ws_ode_vec(s, n, RK45_V_K6), *k7 = ws_ode_vec(s, n, RK45_V_K7);
+    double *ys = ws_ode_vec(s, n, RK45_V_YS);
     size_t i;
     int rc;
 
     for (i = 0; i < n; i++)
-        ys[i] = y[i] + (h * A21) * k1[i];
-    rc = f(ws_ode_stage_t(t, C2, h, t_new), ys, k2, user);
+        ys[i] = y[i] + (h * RK45_A21) * k1[i];
+    rc = f(ws_ode_stage_t(t, RK45_C2, h, t_new), ys, k2, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
+        ys[i] = (y[i] + h * (RK45_A31 * k1[i])) + (h * RK45_A32) * k2[i];
     ++*calls;
-    rc = f(ws_ode_stage_t(t, C3, h, t_new), ys, k3, user);
+    rc = f(ws_ode_stage_t(t, RK45_C3, h, t_new), ys, k3, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
+        ys[i] = (y[i] + h * (RK45_A41 * k1[i] + RK45_A42 * k2[i])) + (h * RK45_A43) * k3[i];
     ++*calls;
-    rc = f(ws_ode_stage_t(t, C4, h, t_new), ys, k4, user);
+    rc = f(ws_ode_stage_t(t, RK45_C4, h, t_new), ys, k4, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i])) + (h * A54) * k4[i];
+        ys[i] = (y[i] + h * (RK45_A51 * k1[i] + RK45_A52 * k2[i] + RK45_A53 * k3[i])) + (h * RK45_A54) * k4[i];
     ++*calls;
-    rc = f(ws_ode_stage_t(t, C5, h, t_new), ys, k5, user);
+    rc = f(ws_ode_stage_t(t, RK45_C5, h, t_new), ys, k5, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]))
-                + (h * A65) * k5[i];
+        ys[i] = (y[i] + h * (RK45_A61 * k1[i] + RK45_A62 * k2[i] + RK45_A63 * k3[i] + RK45_A64 * k4[i]))
+                + (h * RK45_A65) * k5[i];
     ++*calls;
     rc = f(t_new, ys, k6, user);
     if (rc != 0)
         return rc;
     /* the new solution; its finiteness decides whether f sees it */
     for (i = 0; i < n; i++) {
-        ys[i] = (y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]))
-                + (h * A76) * k6[i];
+        ys[i] = (y[i] + h * (RK45_A71 * k1[i] + RK45_A73 * k3[i] + RK45_A74 * k4[i] + RK45_A75 * k5[i]))
+                + (h * RK45_A76) * k6[i];
         *bad |= !ws_finite(ys[i]);
     }
     if (*bad)
@@ -171,17 +171,17 @@ static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h
 /* The squared RMS error norm of the trial step (HNW I, (4.11)). */
 static double rk45_err2(const double *s, size_t n, double h)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
-    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
-    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
-    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
+    const double *y = ws_ode_cvec(s, n, RK45_V_Y), *ys = ws_ode_cvec(s, n, RK45_V_YS);
+    const double *k1 = ws_ode_cvec(s, n, RK45_V_K1), *k3 = ws_ode_cvec(s, n, RK45_V_K3);
+    const double *k4 = ws_ode_cvec(s, n, RK45_V_K4), *k5 = ws_ode_cvec(s, n, RK45_V_K5);
+    const double *k6 = ws_ode_cvec(s, n, RK45_V_K6), *k7 = ws_ode_cvec(s, n, RK45_V_K7);
     const double rtol = s[H_RTOL], atol = s[H_ATOL], inv_n = 1.0 / (double)n;
     double err2 = 0.0;
     size_t i;
     for (i = 0; i < n; i++) {
         const double ay = fabs(y[i]), an = fabs(ys[i]);
         const double sc = atol + rtol * (ay > an ? ay : an);
-        const double e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i])
+        const double e = h * (RK45_E1 * k1[i] + RK45_E3 * k3[i] + RK45_E4 * k4[i] + RK45_E5 * k5[i] + RK45_E6 * k6[i] + RK45_E7 * k7[i])
                          / sc;
         err2 += e * e;
     }
@@ -191,16 +191,16 @@ static double rk45_err2(const double *s, size_t n, double h)
 /* Shampine's dense-output coefficients of the accepted step. */
 static void rk45_dense_coeffs(double *s, size_t n, double h)
 {
-    const double *y = ws_ode_cvec(s, n, V_Y), *ys = ws_ode_cvec(s, n, V_YS);
-    const double *k1 = ws_ode_cvec(s, n, V_K1), *k3 = ws_ode_cvec(s, n, V_K3);
-    const double *k4 = ws_ode_cvec(s, n, V_K4), *k5 = ws_ode_cvec(s, n, V_K5);
-    const double *k6 = ws_ode_cvec(s, n, V_K6), *k7 = ws_ode_cvec(s, n, V_K7);
-    double *r5 = ws_ode_vec(s, n, V_R5);
+    const double *y = ws_ode_cvec(s, n, RK45_V_Y), *ys = ws_ode_cvec(s, n, RK45_V_YS);
+    const double *k1 = ws_ode_cvec(s, n, RK45_V_K1), *k3 = ws_ode_cvec(s, n, RK45_V_K3);
+    const double *k4 = ws_ode_cvec(s, n, RK45_V_K4), *k5 = ws_ode_cvec(s, n, RK45_V_K5);
+    const double *k6 = ws_ode_cvec(s, n, RK45_V_K6), *k7 = ws_ode_cvec(s, n, RK45_V_K7);
+    double *r5 = ws_ode_vec(s, n, RK45_V_R5);
     size_t i;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, V_R1), ws_ode_vec(s, n, V_R2), ws_ode_vec(s, n, V_R3),
-                         ws_ode_vec(s, n, V_R4), y, ys, k1, k7, h, n);
+    ws_ode_dense_hermite(ws_ode_vec(s, n, RK45_V_R1), ws_ode_vec(s, n, RK45_V_R2), ws_ode_vec(s, n, RK45_V_R3),
+                         ws_ode_vec(s, n, RK45_V_R4), y, ys, k1, k7, h, n);
     for (i = 0; i < n; i++)
-        r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+        r5[i] = h * (RK45_D1 * k1[i] + RK45_D3 * k3[i] + RK45_D4 * k4[i] + RK45_D5 * k5[i] + RK45_D6 * k6[i] + RK45_D7 * k7[i]);
 }
 
 static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
@@ -229,21 +229,21 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
         if (rc == 0 && !bad && err2 <= 1.0) {
             /* accepted: PI controller outside the dead band */
             double hnew = h;
-            if (!(err2 >= DB_LO2 && err2 <= DB_HI2)) {
-                const double fac = pow(err2, 0.5 * PI_EXPO1) / pow(s[H_ERROLD], 0.5 * PI_BETA);
-                hnew = ws_ode_resize(h, fac / SAFE, 1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            if (!(err2 >= RK45_DB_LO2 && err2 <= RK45_DB_HI2)) {
+                const double fac = pow(err2, 0.5 * RK45_PI_EXPO1) / pow(s[H_ERROLD], 0.5 * RK45_PI_BETA);
+                hnew = ws_ode_resize(h, fac / RK45_SAFE, 1.0 / RK45_FAC_MAX, 1.0 / RK45_FAC_MIN);
             }
             s[H_ERROLD] = err2 > WS_ODE_ERR_OLD_MIN2 ? err2 : WS_ODE_ERR_OLD_MIN2;
             if (s[H_DENSE] != 0.0)
                 rk45_dense_coeffs(s, n, h);
-            ws_ode_accept(s, n, &tr, V_YS, V_K7, hnew);
+            ws_ode_accept(s, n, &tr, RK45_V_YS, RK45_V_K7, hnew);
             return WHEELSET_OK;
         }
 
         /* rejected: error too large (err2 > 1), non-finite, or the RHS asked
          * for it */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err2, 0.5 * PI_EXPO1) / SAFE : 0.0,
-                           1.0 / FAC_MIN, FAC_MIN, MAX_CONSEC_REJECT);
+        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err2, 0.5 * RK45_PI_EXPO1) / RK45_SAFE : 0.0,
+                           1.0 / RK45_FAC_MIN, RK45_FAC_MIN, RK45_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
     }
@@ -253,13 +253,13 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
 static double rk45_dense(const double *s, size_t n, size_t i, double th)
 {
     const double th1 = 1.0 - th;
-    const double r1 = ws_ode_cvec(s, n, V_R1)[i], r2 = ws_ode_cvec(s, n, V_R2)[i];
-    const double r3 = ws_ode_cvec(s, n, V_R3)[i], r4 = ws_ode_cvec(s, n, V_R4)[i];
-    const double r5 = ws_ode_cvec(s, n, V_R5)[i];
+    const double r1 = ws_ode_cvec(s, n, RK45_V_R1)[i], r2 = ws_ode_cvec(s, n, RK45_V_R2)[i];
+    const double r3 = ws_ode_cvec(s, n, RK45_V_R3)[i], r4 = ws_ode_cvec(s, n, RK45_V_R4)[i];
+    const double r5 = ws_ode_cvec(s, n, RK45_V_R5)[i];
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * r5)));
 }
 
-static const ws_ode_method RK45 = { MAGIC, NVEC, V_YS, V_R1, V_SCR, 0.2, rk45_step, rk45_dense };
+static const ws_ode_method RK45 = { RK45_MAGIC, RK45_NVEC, RK45_V_YS, RK45_V_R1, RK45_V_SCR, 0.2, rk45_step, rk45_dense };
 
 /* ------------------------------------------------------------- API */
 

@@ -74,6 +74,14 @@ sed 's|1/3 <= h_new/h <= 6|1/6 <= h_new/h <= 3|' man/man3/wheelset_dop853.3 > "$
 if cmp -s man/man3/wheelset_dop853.3 "$tmp/man/wheelset_dop853.3"; then echo "check-gates: FAILED: dop853 page not changed" >&2; exit 1; fi
 must_fail "a page whose numbers differ from the header's" ${PYTHON:-python3} scripts/check-man-text.py include/wheelset.h "$tmp/man/wheelset_dop853.3"
 
+# scripts/amalgamate.sh: a file-scope name of one file that another file
+# uses as an identifier (a static A in model.c, where period.c has
+# parameters A) is a clash
+mkdir -p "$tmp/src"
+cp src/*.c src/*.h "$tmp/src/"
+printf '\nstatic const double A = 1.0;\ndouble ws_gate_probe(void);\ndouble ws_gate_probe(void) { return A; }\n' >> "$tmp/src/model.c"
+must_fail "a file-scope name that clashes in the amalgamation" sh scripts/amalgamate.sh "$tmp/src" "$tmp/amalg.c"
+
 printf '# Changelog\n\n## [1.1.0]\n\n### Added\n- something\n' > "$tmp/CHANGELOG.md"
 must_fail "a release without an ABI: line" sh scripts/check-changelog.sh "$tmp/CHANGELOG.md"
 
@@ -89,4 +97,4 @@ if command -v "$ABIDIFF" >/dev/null 2>&1; then
         --suppressions abi/libwheelset.abignore abi/libwheelset.abi "$tmp/libwheelset.so"
     abi="and check-abi rejects a grown wheelset_model"
 fi
-echo "check-gates: $n broken inputs rejected: check-symbols (map, header), check-man (page, prototype, codes, examples, numbers), documented-codes.sh, check-changelog, $abi"
+echo "check-gates: $n broken inputs rejected: check-symbols (map, header), check-man (page, prototype, codes, examples, numbers), documented-codes.sh, amalgamate.sh (a name clash), check-changelog, $abi"
