@@ -1043,6 +1043,15 @@ WS_ALWAYS_INLINE int ws_state_init_inline(const wheelset_model *m, double psi, d
     return WHEELSET_OK;
 }
 
+/* The state of Y's q = (x/d, phi, psi, theta): x/d and phi are cyclic but
+ * must be finite (EINVAL), then ws_state_init_inline of (psi, theta). */
+WS_ALWAYS_INLINE int ws_state_init_q(const wheelset_model *m, const double q[4], ws_state *s)
+{
+    if (!ws_finite(q[0]) || !ws_finite(q[1]))
+        return WHEELSET_EINVAL;
+    return ws_state_init_inline(m, q[2], q[3], s);
+}
+
 /* Contact points on the axis, units of d, (2.3.30)-(2.3.31):
  * chi_l = Sigma + Delta, chi_r = Sigma - Delta. */
 static void ws_contact_chi(const wheelset_model *m, const ws_state *s, double *chi_l, double *chi_r);
@@ -2064,9 +2073,7 @@ static inline int field_Y(const wheelset_model *m, const double q[4], double dq[
     int rc;
     if (!q || !dq)
         return WHEELSET_EINVAL;
-    if (!ws_finite(q[0]) || !ws_finite(q[1]))
-        return WHEELSET_EINVAL;
-    rc = ws_state_init_inline(m, q[2], q[3], &s);
+    rc = ws_state_init_q(m, q, &s);
     if (rc != WHEELSET_OK)
         return rc;
     rc = ws_field_X(m, &s, &S, x);
@@ -2373,9 +2380,7 @@ int wheelset_jacobian_Y(const wheelset_model *m, const double q[4], double J[16]
     int rc, i;
     if (!q || !J)
         return WHEELSET_EINVAL;
-    if (!ws_finite(q[0]) || !ws_finite(q[1]))
-        return WHEELSET_EINVAL;
-    rc = ws_state_init_inline(m, q[2], q[3], &s);
+    rc = ws_state_init_q(m, q, &s);
     if (rc != WHEELSET_OK)
         return rc;
     jac_z_parts(m, &s, &z);

@@ -66,9 +66,7 @@ static inline int field_Y(const wheelset_model *m, const double q[4], double dq[
     int rc;
     if (!q || !dq)
         return WHEELSET_EINVAL;
-    if (!ws_finite(q[0]) || !ws_finite(q[1]))
-        return WHEELSET_EINVAL;
-    rc = ws_state_init_inline(m, q[2], q[3], &s);
+    rc = ws_state_init_q(m, q, &s);
     if (rc != WHEELSET_OK)
         return rc;
     rc = ws_field_X(m, &s, &S, x);

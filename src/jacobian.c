@@ -146,9 +146,7 @@ int wheelset_jacobian_Y(const wheelset_model *m, const double q[4], double J[16]
     int rc, i;
     if (!q || !J)
         return WHEELSET_EINVAL;
-    if (!ws_finite(q[0]) || !ws_finite(q[1]))
-        return WHEELSET_EINVAL;
-    rc = ws_state_init_inline(m, q[2], q[3], &s);
+    rc = ws_state_init_q(m, q, &s);
     if (rc != WHEELSET_OK)
         return rc;
     jac_z_parts(m, &s, &z);
