@@ -17,6 +17,7 @@
  * the header says so; never WHEELSET_OK, nor a "last accepted point", with a
  * non-finite value; t never beyond t_end.  Every right-hand side stops after
  * a call budget so that one input cannot run for long. */
+#define WS_DOC_METHOD_TABLE
 #include "fuzz_common.h"
 
 #define NMAX 4
@@ -24,37 +25,11 @@
 #define HDR_GUESS 20 /* work_len(n) = 20 + 16 n (RK45), 20 + 27 n (DOP853): header doubles */
 #define WMAX (HDR_GUESS + 27 * NMAX + 8)
 
-/* RK45 and DOP853 share one API shape */
-typedef struct method {
-    const char *name;
-    size_t (*work_len)(size_t n);
-    int (*drive)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
-                 const wheelset_rk45_opts *opts, double *work, wheelset_rk45_stats *stats);
-    int (*init)(wheelset_rhs f, void *user, size_t n, double t0, const double *y0, double t_end,
-                const wheelset_rk45_opts *opts, double *state, size_t state_len);
-    int (*step)(wheelset_rhs f, void *user, double *state, double *t, double *y);
-    int (*get)(const double *state, double *t, double *y, wheelset_rk45_stats *stats);
-    int (*dense)(const double *state, double t, double *y);
-    int (*event)(double *state, wheelset_event g, void *user, int direction, double t_after,
-                 int *found, double *t_root, double *y_root);
-    int (*until)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
-                 const wheelset_rk45_opts *opts, wheelset_event g, void *g_user, int direction,
-                 double *work, wheelset_rk45_stats *stats);
-    int (*interval)(const double *state, double *t_start, double *t_end);
-} method;
-
-/* through checked wrappers: every code must be in the function's documented
- * list (tests/doc_codes.h, abort() otherwise) */
-WS_DOC_CHECKED_METHOD(rk45)
-WS_DOC_CHECKED_METHOD(dop853)
-static const method methods[2] = {
-    { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45, ws_doc_chk_rk45_init,
-      ws_doc_chk_rk45_step, ws_doc_chk_rk45_get, ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event,
-      ws_doc_chk_rk45_until, ws_doc_chk_rk45_interval },
-    { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853, ws_doc_chk_dop853_init,
-      ws_doc_chk_dop853_step, ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
-      ws_doc_chk_dop853_event, ws_doc_chk_dop853_until, ws_doc_chk_dop853_interval },
-};
+/* RK45 and DOP853 share one API shape: the table of tests/doc_codes.h
+ * (through checked wrappers: every code must be in the function's documented
+ * list, abort() otherwise) */
+typedef ws_doc_method method;
+#define methods ws_doc_methods
 
 typedef struct sys {
     int kind;   /* 0..3 wheelset X, Z, Y, XT; 4 linear */

@@ -130,4 +130,40 @@ static inline int ws_doc_checked(int idx, int rc)
     { return wheelset_##P##_interval(s, t_start, t_end); }
 #endif
 
+
+/* The adaptive methods' one API shape, and the table of both methods
+ * through the checked wrappers above (every code a method returns is
+ * checked against its list): one table for the contract tests and the fuzz
+ * harness.  Define WS_DOC_METHOD_TABLE before the include to get it. */
+#ifdef WS_DOC_METHOD_TABLE
+typedef struct ws_doc_method {
+    const char *name;
+    size_t (*work_len)(size_t n);
+    int (*drive)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
+                 const wheelset_rk45_opts *opts, double *work, wheelset_rk45_stats *stats);
+    int (*init)(wheelset_rhs f, void *user, size_t n, double t0, const double *y0, double t_end,
+                const wheelset_rk45_opts *opts, double *state, size_t state_len);
+    int (*step)(wheelset_rhs f, void *user, double *state, double *t, double *y);
+    int (*get)(const double *state, double *t, double *y, wheelset_rk45_stats *stats);
+    int (*dense)(const double *state, double t, double *y);
+    int (*event)(double *state, wheelset_event g, void *user, int direction, double t_after,
+                 int *found, double *t_root, double *y_root);
+    int (*until)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
+                 const wheelset_rk45_opts *opts, wheelset_event g, void *g_user, int direction,
+                 double *work, wheelset_rk45_stats *stats);
+    int (*interval)(const double *state, double *t_start, double *t_end);
+} ws_doc_method;
+
+WS_DOC_CHECKED_METHOD(rk45)
+WS_DOC_CHECKED_METHOD(dop853)
+static const ws_doc_method ws_doc_methods[2] = {
+    { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45, ws_doc_chk_rk45_init,
+      ws_doc_chk_rk45_step, ws_doc_chk_rk45_get, ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event,
+      ws_doc_chk_rk45_until, ws_doc_chk_rk45_interval },
+    { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853, ws_doc_chk_dop853_init,
+      ws_doc_chk_dop853_step, ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
+      ws_doc_chk_dop853_event, ws_doc_chk_dop853_until, ws_doc_chk_dop853_interval },
+};
+#endif
+
 #endif

@@ -24,6 +24,7 @@
  * fails. */
 #define WS_DOC_FAIL() fail()
 #define WS_DOC_WRAP
+#define WS_DOC_METHOD_TABLE
 #include "doc_codes.h"
 
 #define SENT 0xA5
@@ -181,37 +182,9 @@ static void test_rk4_leaves_domain(void **state)
 
 /* The adaptive methods share one API shape; every test below runs once per
  * method (cmocka prestate). */
-typedef struct method {
-    const char *name;
-    size_t (*work_len)(size_t n);
-    int (*drive)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
-                 const wheelset_rk45_opts *opts, double *work, wheelset_rk45_stats *stats);
-    int (*init)(wheelset_rhs f, void *user, size_t n, double t0, const double *y0, double t_end,
-                const wheelset_rk45_opts *opts, double *state, size_t state_len);
-    int (*step)(wheelset_rhs f, void *user, double *state, double *t, double *y);
-    int (*get)(const double *state, double *t, double *y, wheelset_rk45_stats *stats);
-    int (*dense)(const double *state, double t, double *y);
-    int (*event)(double *state, wheelset_event g, void *user, int direction, double t_after,
-                 int *found, double *t_root, double *y_root);
-    int (*until)(wheelset_rhs f, void *user, size_t n, double *t, double t_end, double *y,
-                 const wheelset_rk45_opts *opts, wheelset_event g, void *g_user, int direction,
-                 double *work, wheelset_rk45_stats *stats);
-    int (*interval)(const double *state, double *t_start, double *t_end);
-} method;
-
-/* The tables call the library through checked wrappers (tests/doc_codes.h),
- * so that every code a method returns is checked against its list too. */
-WS_DOC_CHECKED_METHOD(rk45)
-WS_DOC_CHECKED_METHOD(dop853)
-static const method rk45 = { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45,
-                             ws_doc_chk_rk45_init, ws_doc_chk_rk45_step, ws_doc_chk_rk45_get,
-                             ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event, ws_doc_chk_rk45_until,
-                             ws_doc_chk_rk45_interval };
-static const method dop853 = { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853,
-                               ws_doc_chk_dop853_init, ws_doc_chk_dop853_step,
-                               ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
-                               ws_doc_chk_dop853_event, ws_doc_chk_dop853_until,
-                               ws_doc_chk_dop853_interval };
+typedef ws_doc_method method; /* tests/doc_codes.h: one table with fuzz_integrate */
+#define rk45 (ws_doc_methods[0])
+#define dop853 (ws_doc_methods[1])
 static const method *MT = &rk45;
 #define SET_METHOD(state) (MT = (const method *)*(state))
 
