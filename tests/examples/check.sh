@@ -21,7 +21,8 @@
 # scheme must be listed in $EX_UNCHECKED (a new NAME.c without its
 # NAME.expected is an error).  examples/embedded.c is also compiled with
 # -DEMBEDDED_NO_STDIO and its object's undefined symbols must be wheelset_*
-# or functions libm defines ($LIBM, nm -D); with $M4_CC (arm-none-eabi-gcc)
+# or functions libm defines ($LIBM, nm -D) (or, in a hardened build, the
+# stack protector's __stack_chk_fail/_guard); with $M4_CC (arm-none-eabi-gcc)
 # installed, the same for the Cortex-M4 object (plus libgcc's __aeabi_*).
 # Env: EX_COMPILE, EX_LIBS, CC, CXX, BUILD, PKG_CONFIG, PYTHON, NM, EX_TOL, EX_UNCHECKED,
 # EX_HOST_ONLY (1 in sanitizer/coverage builds: C examples only), LIBM,
@@ -134,7 +135,11 @@ if [ -f examples/embedded.c ]; then
         if [ -f "$LIBM" ] && command -v "$NM" >/dev/null 2>&1; then
             "$NM" -D --defined-only "$LIBM" | awk '{ n = $NF; sub(/@.*/, "", n); print n }' | LC_ALL=C sort -u > "$out/libm.syms"
             "$NM" -u "$out/embedded.o" | awk '{ print $NF }' | LC_ALL=C sort -u > "$out/embedded.undef"
-            bad=$(grep -v '^wheelset_' "$out/embedded.undef" | LC_ALL=C comm -23 - "$out/libm.syms" | tr '\n' ' ')
+            # __stack_chk_fail/_guard: the runtime of -fstack-protector, which
+            # hardened builds (Debian's dpkg-buildflags) add to CFLAGS_EXTRA;
+            # the compiler emits the calls, the program calls nothing of libc
+            bad=$(grep -v -e '^wheelset_' -e '^__stack_chk_fail$' -e '^__stack_chk_guard$' "$out/embedded.undef" \
+                  | LC_ALL=C comm -23 - "$out/libm.syms" | tr '\n' ' ')
             if [ -n "$bad" ]; then fail "embedded.o (-DEMBEDDED_NO_STDIO) needs more than libwheelset and libm: $bad"
             else nmnote="; embedded.o (-DEMBEDDED_NO_STDIO) needs only $(grep -c . "$out/embedded.undef") symbols of libwheelset and libm (nm)"; fi
         else
