@@ -1,6 +1,7 @@
 /* test_dop853.c - the 8th-order pair DOP853: empirical order, Arenstorf,
  * dense output, events, the wheelset orbit and period, cost against RK45,
- * failure behaviour, workspace bounds.  References: closed-form solutions,
+ * failure behaviour (workspace bounds, backward runs and the stepping
+ * interface against the driver: tests/test_adaptive.c, for both methods).  References: closed-form solutions,
  * a published periodic orbit, the wheelset period from wheelset_period's
  * quadrature (independent of the integrators). */
 #include <stdarg.h>
@@ -20,15 +21,6 @@
 #include "ode_fixtures.h"
 
 #define WORK 256 /* >= wheelset_dop853_work_len(4) */
-
-static void test_work_len(void **state)
-{
-    (void)state;
-    assert_int_equal(wheelset_dop853_work_len(0), 0);
-    assert_true(wheelset_dop853_work_len(4) <= WORK);
-    assert_true(wheelset_dop853_work_len(4) > wheelset_rk45_work_len(4));
-    assert_int_equal(wheelset_dop853_work_len(SIZE_MAX / 2), 0);
-}
 
 /* Fixed step: the oscillator's error over [0, 2 pi] falls by 2^8 = 256 on
  * halving h (ratios in [200, 320], above rounding: N = 10, 20, 40); 12
@@ -86,20 +78,6 @@ static void test_arenstorf(void **state)
         assert_true(err < bounds[k]);
         assert_int_equal(c.calls, (long)s.nfev);
     }
-}
-
-/* Backward: y' = -y from 1 to -1 gives e^2 y(1) (1e-10 at tol 1e-12). */
-static void test_backward(void **state)
-{
-    double work[WORK], y[1] = { exp(-1.0) }, t = 1.0;
-    wheelset_rk45_opts o = opts_tol(1e-12);
-    counter c;
-    (void)state;
-    counter_init(&c, 0);
-    assert_int_equal(wheelset_dop853(rhs, &c, 1, &t, -1.0, y, &o, work, NULL), WHEELSET_OK);
-    assert_true(t == -1.0);
-    assert_close(y[0], exp(1.0), 1e-10, 0.0);
-    assert_true(c.tmin >= -1.0 && c.tmax <= 1.0);
 }
 
 /* Dense output of the oscillator at tol 1e-10: within 1e-8 of (cos, -sin)
@@ -171,29 +149,6 @@ static void test_events_wheelset(void **state)
     assert_int_equal(count, 10);
     for (j = 0; j < 10; j++)
         assert_close(roots[j], (j + 1) * WS_T, 1e-11, 0.0);
-}
-
-/* Two roots inside one step (y' = 1, one step of 10, g = (t-3)(t-4.5)). */
-static void test_events_two_in_one_step(void **state)
-{
-    double st[WORK], y[1] = { 0.0 }, t = 0.0, r[2] = { 3.0, 4.5 }, ta = -1e300, tr, yr[1];
-    wheelset_rk45_opts o = opts_tol(1e-6);
-    counter c;
-    int found;
-    (void)state;
-    o.h_init = 10.0;
-    counter_init(&c, 2);
-    assert_int_equal(wheelset_dop853_init(rhs, &c, 1, 0.0, y, 10.0, &o, st, WORK), WHEELSET_OK);
-    assert_int_equal(wheelset_dop853_step(rhs, &c, st, &t, y), WHEELSET_OK);
-    assert_true(t == 10.0);
-    assert_int_equal(wheelset_dop853_event(st, g_quad, r, 0, ta, &found, &tr, yr), WHEELSET_OK);
-    assert_true(found);
-    assert_close(tr, 3.0, 1e-12, 0.0);
-    assert_int_equal(wheelset_dop853_event(st, g_quad, r, 0, tr, &found, &tr, yr), WHEELSET_OK);
-    assert_true(found);
-    assert_close(tr, 4.5, 1e-12, 0.0);
-    assert_int_equal(wheelset_dop853_event(st, g_quad, r, 0, tr, &found, &tr, yr), WHEELSET_OK);
-    assert_false(found);
 }
 
 /* Calls needed to reach error <= 1e-9 after 10 periods: the cheapest tol
@@ -327,66 +282,16 @@ static void test_einval(void **state)
     assert_true(t == 0.0 && y[0] == 1.0);
 }
 
-/* Nothing written after wheelset_dop853_work_len(n) doubles. */
-static void test_canaries(void **state)
-{
-    enum { N = 2, PAD = 32 };
-    double buf[WORK + PAD], y[N] = { 1.0, 0.0 }, t = 0.0, tr, yr[N];
-    size_t len = wheelset_dop853_work_len(N), i;
-    int found;
-    counter c;
-    (void)state;
-    for (i = 0; i < WORK + PAD; i++)
-        buf[i] = 12345.25;
-    counter_init(&c, 1);
-    assert_int_equal(wheelset_dop853(rhs, &c, N, &t, 10.0, y, NULL, buf, NULL), WHEELSET_OK);
-    assert_int_equal(wheelset_dop853_init(rhs, &c, N, 0.0, y, 10.0, NULL, buf, len),
-                     WHEELSET_OK);
-    t = 0.0;
-    while (t != 10.0) {
-        assert_int_equal(wheelset_dop853_step(rhs, &c, buf, &t, y), WHEELSET_OK);
-        assert_int_equal(wheelset_dop853_event(buf, g_theta, NULL, 0, -1e300, &found, &tr, yr),
-                         WHEELSET_OK);
-    }
-    for (i = len; i < WORK + PAD; i++)
-        assert_true(buf[i] == 12345.25);
-}
-
-/* The stepping interface (with dense stages) takes the same steps as the
- * driver, bitwise. */
-static void test_stepping_matches_driver(void **state)
-{
-    double st[WORK], work[WORK], y[2] = { WS_A, 0.0 }, yd[2] = { WS_A, 0.0 }, t = 0, td = 0;
-    wheelset_rk45_opts o = opts_tol(1e-9);
-    wheelset_rk45_stats s1 = stats_new(), s2 = stats_new();
-    counter c;
-    (void)state;
-    counter_init(&c, 4);
-    assert_int_equal(wheelset_dop853_init(rhs, &c, 2, 0.0, y, 5.0, &o, st, WORK), WHEELSET_OK);
-    while (t != 5.0)
-        assert_int_equal(wheelset_dop853_step(rhs, &c, st, &t, y), WHEELSET_OK);
-    assert_int_equal(wheelset_dop853_get(st, NULL, NULL, &s1), WHEELSET_OK);
-    assert_int_equal(wheelset_dop853(rhs, &c, 2, &td, 5.0, yd, &o, work, &s2), WHEELSET_OK);
-    assert_true(t == td && y[0] == yd[0] && y[1] == yd[1]);
-    assert_int_equal(s1.naccept, s2.naccept);
-    assert_int_equal(s1.nfev, s2.nfev + 3 * s2.naccept);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_work_len),
         cmocka_unit_test(test_order_fixed_step),
         cmocka_unit_test(test_arenstorf),
-        cmocka_unit_test(test_backward),
         cmocka_unit_test(test_dense),
         cmocka_unit_test(test_events_wheelset),
-        cmocka_unit_test(test_events_two_in_one_step),
         cmocka_unit_test(test_wheelset_cost),
         cmocka_unit_test(test_failures),
         cmocka_unit_test(test_einval),
-        cmocka_unit_test(test_canaries),
-        cmocka_unit_test(test_stepping_matches_driver),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

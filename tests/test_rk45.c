@@ -21,16 +21,6 @@
 
 #define WORK 256 /* >= wheelset_rk45_work_len(4) */
 
-static void test_work_len(void **state)
-{
-    (void)state;
-    assert_int_equal(wheelset_rk45_work_len(0), 0);
-    assert_true(wheelset_rk45_work_len(1) > 0);
-    assert_true(wheelset_rk45_work_len(4) <= WORK);
-    assert_true(wheelset_rk45_work_len(8) > wheelset_rk45_work_len(4));
-    assert_int_equal(wheelset_rk45_work_len(SIZE_MAX / 2), 0); /* overflow */
-}
-
 /* Fixed step (h_init = h_min = h_max = h, huge tolerance): the oscillator's
  * global error over [0, 2 pi] falls by 2^5 = 32 on halving h (ratios in
  * [29, 35]); 6 calls per step (FSAL) plus the one at t0. */
@@ -126,21 +116,6 @@ static void test_arenstorf(void **state)
         assert_int_equal(c.calls, (long)s.nfev);
         assert_true(c.tmax <= T);
     }
-}
-
-/* Backward integration of y' = -y from 1 to -1: y(-1) = e^2 y(1) (1e-9
- * relative at tol 1e-11); never evaluates f below t_end, lands on it. */
-static void test_backward(void **state)
-{
-    double work[WORK], y[1] = { exp(-1.0) }, t = 1.0;
-    wheelset_rk45_opts o = opts_tol(1e-11);
-    counter c;
-    (void)state;
-    counter_init(&c, 0);
-    assert_int_equal(wheelset_rk45(rhs, &c, 1, &t, -1.0, y, &o, work, NULL), WHEELSET_OK);
-    assert_true(t == -1.0);
-    assert_close(y[0], exp(1.0), 1e-9, 0.0);
-    assert_true(c.tmin >= -1.0 && c.tmax <= 1.0);
 }
 
 /* f is never evaluated beyond t_end, also with a large h_init or when the
@@ -565,32 +540,6 @@ static void test_einval(void **state)
     assert_int_equal(c.calls, 0);
 }
 
-/* Workspace: nothing written after wheelset_rk45_work_len(n) doubles, in the
- * driver, the stepping interface, dense output and events. */
-static void test_canaries(void **state)
-{
-    enum { N = 2, PAD = 32 };
-    double buf[WORK + PAD], y[N] = { 1.0, 0.0 }, t = 0.0, tr, yr[N];
-    size_t len = wheelset_rk45_work_len(N), i;
-    int found;
-    counter c;
-    (void)state;
-    for (i = 0; i < WORK + PAD; i++)
-        buf[i] = 12345.25;
-    counter_init(&c, 1);
-    assert_int_equal(wheelset_rk45(rhs, &c, N, &t, 10.0, y, NULL, buf, NULL), WHEELSET_OK);
-    for (i = len; i < WORK + PAD; i++)
-        assert_true(buf[i] == 12345.25);
-    assert_int_equal(wheelset_rk45_init(rhs, &c, N, 0.0, y, 10.0, NULL, buf, len), WHEELSET_OK);
-    while (t != 20.0 && wheelset_rk45_step(rhs, &c, buf, &t, y) == WHEELSET_OK && t != 10.0) {
-        assert_int_equal(wheelset_rk45_dense(buf, t, yr), WHEELSET_OK);
-        assert_int_equal(wheelset_rk45_event(buf, g_y0, NULL, 0, t - 100.0, &found, &tr, yr),
-                         WHEELSET_OK);
-    }
-    for (i = len; i < WORK + PAD; i++)
-        assert_true(buf[i] == 12345.25);
-}
-
 /* Statistics and options honour size: a stats struct cut before h_last keeps
  * its h_last; opts cut after rtol uses the default atol (1e-6) and gives the
  * same result as the full struct with atol = 1e-6; size 0 is EINVAL. */
@@ -618,26 +567,6 @@ static void test_struct_sizes(void **state)
     assert_int_equal(wheelset_rk45(rhs, &c, 1, &t3, 1.0, y3, &zero, work, NULL), WHEELSET_EINVAL);
     assert_true(t3 == 0.0 && y3[0] == 1.0);
     assert_int_equal(c.calls, 0);
-}
-
-/* The stepping interface and the driver take the same steps (bitwise). */
-static void test_stepping_matches_driver(void **state)
-{
-    double st[WORK], work[WORK], y[2] = { WS_A, 0.0 }, yd[2] = { WS_A, 0.0 }, t = 0, td = 0;
-    wheelset_rk45_opts o = opts_tol(1e-9);
-    wheelset_rk45_stats s1 = stats_new(), s2 = stats_new();
-    counter c;
-    (void)state;
-    counter_init(&c, 4);
-    assert_int_equal(wheelset_rk45_init(rhs, &c, 2, 0.0, y, 5.0, &o, st, WORK), WHEELSET_OK);
-    while (t != 5.0)
-        assert_int_equal(wheelset_rk45_step(rhs, &c, st, &t, y), WHEELSET_OK);
-    assert_int_equal(wheelset_rk45_get(st, &t, NULL, &s1), WHEELSET_OK);
-    assert_int_equal(wheelset_rk45(rhs, &c, 2, &td, 5.0, yd, &o, work, &s2), WHEELSET_OK);
-    assert_true(t == td && y[0] == yd[0] && y[1] == yd[1]);
-    assert_int_equal(s1.nfev, s2.nfev);
-    assert_int_equal(s1.naccept, s2.naccept);
-    assert_true(s1.h_last == s2.h_last && s1.h_last != 0.0);
 }
 
 /* The checks below concern the code that both adaptive methods share
@@ -798,11 +727,9 @@ static void test_damaged_state(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_work_len),
         cmocka_unit_test(test_order_fixed_step),
         cmocka_unit_test(test_tolerance_proportionality),
         cmocka_unit_test(test_arenstorf),
-        cmocka_unit_test(test_backward),
         cmocka_unit_test(test_no_overshoot),
         cmocka_unit_test(test_dense),
         cmocka_unit_test(test_events_oscillator),
@@ -818,9 +745,7 @@ int main(void)
         cmocka_unit_test(test_fail_hmin),
         cmocka_unit_test(test_empty_interval),
         cmocka_unit_test(test_einval),
-        cmocka_unit_test(test_canaries),
         cmocka_unit_test(test_struct_sizes),
-        cmocka_unit_test(test_stepping_matches_driver),
         cmocka_unit_test(test_einval_step_options),
         cmocka_unit_test(test_failed_init_invalidates),
         cmocka_unit_test(test_damaged_state),
