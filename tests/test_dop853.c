@@ -1,8 +1,8 @@
 /* test_dop853.c - the 8th-order pair DOP853: empirical order, Arenstorf,
  * dense output, events, the wheelset orbit and period, cost against RK45,
  * failure behaviour (workspace bounds, backward runs and the stepping
- * interface against the driver: tests/test_adaptive.c, for both methods).  References: closed-form solutions,
- * a published periodic orbit, the wheelset period from wheelset_period's
+ * interface against the driver: tests/test_adaptive.c, for both methods).
+ * References: closed-form solutions, a published periodic orbit, the wheelset period from wheelset_period's
  * quadrature (independent of the integrators). */
 #include <stdarg.h>
 #include <stddef.h>

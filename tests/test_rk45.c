@@ -1,6 +1,7 @@
 /* test_rk45.c - adaptive Dormand-Prince 5(4): order, tolerance
  * proportionality, Arenstorf's orbit, dense output, events, the wheelset's
- * closed orbit and period, failure behaviour, workspace bounds, statistics.
+ * closed orbit and period, failure behaviour, statistics (workspace bounds,
+ * backward runs, stepping against the driver: tests/test_adaptive.c).
  * References are closed-form solutions, a published periodic orbit and the
  * wheelset period from the invariant's quadrature (not from an integrator). */
 #include <stdarg.h>
