@@ -5082,7 +5082,8 @@ static int ws_period_gk(const ws_orbit *o, double lam, double I[WS_NV])
 static int ws_period_trapezoid(const ws_orbit *o, const ws_samples *smp, double I[WS_NV],
                                int *settled)
 {
-    double ends[WS_NV], sum[WS_NV], sum4[WS_NV], Mold[WS_NV], Mnew[WS_NV], f[WS_NV], err[WS_NV];
+    double ends[WS_NV], sum[WS_NV], sum4[WS_NV], Mold[WS_NV] = { 0.0 }, Mnew[WS_NV] = { 0.0 }, f[WS_NV],
+           err[WS_NV];
     double step = 0.5 * WS_PI / (double)WS_NSAMPLE;
     long N = WS_NSAMPLE, j, t = WS_NSAMPLE - 1; /* t: next row of ws_nodes */
     int rc, v, nv = o->sens ? WS_NV : 1, done = 0;

@@ -406,7 +406,7 @@ static void test_rk45_failing_rhs(void **state)
         for (a = 0; a < 2; a++) {
             wheelset_rk45_opts o = opts(1e-8, 1e-10);
             wheelset_rk45_stats st;
-            double t = 0.0, y[2] = { 1.0, 0.0 }, work[128];
+            double t, y[2], work[128];
             bad_rhs b;
             int rc;
             int u;

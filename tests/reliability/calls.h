@@ -207,7 +207,8 @@ static int rel_until(const rel_input *in, double *o, rel_until_fn until, size_t 
     double y[2], work[128], t = 0.0;
     wheelset_rk45_opts op;
     wheelset_rk45_stats st;
-    int rc = WHEELSET_EVENT, k;
+    int rc = WHEELSET_EVENT;
+    size_t k;
     if (wlen > 128)
         return -100;
     memset(&op, 0, sizeof op);
