@@ -1791,7 +1791,7 @@ WS_ALWAYS_INLINE void dop_stage_state(double *s, size_t n, const dop_row *r, dou
 
 /* Calls f for stage `stage` at ts into k_stage; 0, > 0 (retry) or < 0. */
 static int dop_call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
-                int *calls)
+                    int *calls)
 {
     (*calls)++;
     return f(ts, ws_ode_cvec(s, n, DOP_V_YS), ws_ode_vec(s, n, stage), user);
@@ -1847,8 +1847,9 @@ static int dop_dense_coeffs(wheelset_rhs f, void *user, size_t n, double *s, dou
     size_t i;
     unsigned st;
     int rc = 0;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, DOP_V_R), ws_ode_vec(s, n, DOP_V_R + 1), ws_ode_vec(s, n, DOP_V_R + 2),
-                         ws_ode_vec(s, n, DOP_V_R + 3), ws_ode_cvec(s, n, DOP_V_Y), ys, ws_ode_cvec(s, n, 1),
+    ws_ode_dense_hermite(ws_ode_vec(s, n, DOP_V_R), ws_ode_vec(s, n, DOP_V_R + 1),
+                         ws_ode_vec(s, n, DOP_V_R + 2), ws_ode_vec(s, n, DOP_V_R + 3),
+                         ws_ode_cvec(s, n, DOP_V_Y), ys, ws_ode_cvec(s, n, 1),
                          ws_ode_cvec(s, n, 13), h, n);
     for (i = 0; i < n; i++)
         save[i] = ys[i];
@@ -1898,8 +1899,8 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
 #pragma GCC unroll 11
         for (st = 2; st <= 12; st++) {
             dop_stage_state(s, n, &DOP_A[st], h);
-            rc = dop_call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, DOP_C[st], h, t_new),
-                      &calls);
+            rc = dop_call(f, user, s, n, st,
+                          st == 12 ? t_new : ws_ode_stage_t(t, DOP_C[st], h, t_new), &calls);
             if (rc != 0)
                 break;
         }
@@ -1922,14 +1923,15 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             /* accepted: keep h inside the dead band */
             double hnew = h;
             if (!(err >= DOP_DB_LO && err <= DOP_DB_HI))
-                hnew = ws_ode_resize(h, pow(err, DOP_EXPO) / DOP_SAFE, 1.0 / DOP_FAC_MAX, 1.0 / DOP_FAC_MIN);
+                hnew = ws_ode_resize(h, pow(err, DOP_EXPO) / DOP_SAFE, 1.0 / DOP_FAC_MAX,
+                                     1.0 / DOP_FAC_MIN);
             ws_ode_accept(s, n, &tr, DOP_V_YS, 13, hnew);
             return WHEELSET_OK;
         }
 
         /* rejected: err > 1, non-finite, or f asked for a smaller step */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, DOP_EXPO) / DOP_SAFE : 0.0, 1.0 / DOP_FAC_MIN,
-                           DOP_FAC_MIN, DOP_MAX_CONSEC_REJECT);
+        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, DOP_EXPO) / DOP_SAFE : 0.0,
+                           1.0 / DOP_FAC_MIN, DOP_FAC_MIN, DOP_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
     }
@@ -1949,7 +1951,8 @@ static double dop_dense(const double *s, size_t n, size_t i, double th)
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * conpar)));
 }
 
-static const ws_ode_method DOP853 = { DOP_MAGIC, DOP_NVEC, DOP_V_YS, DOP_V_R, DOP_V_SCR, 0.125, dop_step, dop_dense };
+static const ws_ode_method DOP853 = { DOP_MAGIC, DOP_NVEC, DOP_V_YS, DOP_V_R, DOP_V_SCR,
+                                      0.125, dop_step, dop_dense };
 
 /* ------------------------------------------------------------------ API */
 
@@ -2643,7 +2646,7 @@ static int ode_read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
  * exponent; uses the vectors F1 and ys.  Returns the signed step, or 0.0
  * with *rc set on a callback stop. */
 static double ode_initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n,
-                           double *s, int *rc)
+                               double *s, int *rc)
 {
     const double *y = ws_ode_cvec(s, n, WS_ODE_V_Y), *f0 = ws_ode_cvec(s, n, WS_ODE_V_F0);
     double *y1 = ws_ode_vec(s, n, m->v_ys), *f1 = ws_ode_vec(s, n, WS_ODE_V_F1);
@@ -2704,8 +2707,8 @@ static double ode_initial_step(const ws_ode_method *m, wheelset_rhs f, void *use
  * output, for the stepping interface); f(t0, y0) and the starting step
  * unless t_end == t0. */
 static int ode_start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
-                 const double *y0, double t_end, const wheelset_rk45_opts *opts, double *s,
-                 int dense)
+                     const double *y0, double t_end, const wheelset_rk45_opts *opts, double *s,
+                     int dense)
 {
     ode_cfg c;
     double *y, *f0, h;
@@ -2800,18 +2803,18 @@ typedef struct ode_stop {
 } ode_stop;
 
 static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
-                   double t, double *val);
+                       double t, double *val);
 static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
-                        void *user, int direction, double ta, double *ga, int *found,
-                        double *t_root);
+                            void *user, int direction, double ta, double *ga, int *found,
+                            double *t_root);
 
 /* The driver of both methods, with a terminal event (stop != NULL: the
  * state keeps the dense output, g is evaluated at the start point and
  * searched in every accepted step; WHEELSET_EVENT with *t, y at the first
  * root) or without. */
 static int ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
-                 double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
-                 double *work, wheelset_rk45_stats *stats)
+                     double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
+                     double *work, wheelset_rk45_stats *stats)
 {
     double ga = 0.0, root = 0.0;
     int rc, found = 0;
@@ -2832,7 +2835,7 @@ static int ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t 
             if (stop) {
                 /* ga: g at the start of the step, then at its end */
                 rc = ode_event_search(m, work, n, stop->g, stop->user, stop->direction,
-                                  work[H_TPREV], &ga, &found, &root);
+                                      work[H_TPREV], &ga, &found, &root);
                 if (rc != WHEELSET_OK || found)
                     break;
             }
@@ -2984,7 +2987,7 @@ static int ode_sgn(double g)
 /* g on the interpolant at t; EDOMAIN when the interpolant is not finite,
  * ECALLBACK for a non-zero return or a non-finite value. */
 static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
-                   double t, double *val)
+                       double t, double *val)
 {
     double *scr = ws_ode_vec(s, n, m->v_scr);
     double v = 0.0;
@@ -3001,7 +3004,7 @@ static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_eve
  * 0: Illinois (modified regula falsi) with a bisection safeguard.  Returns
  * the end of the final bracket on the far side of the sign change. */
 static int ode_event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
-                        void *user, double lo, double glo, double hi, double ghi, double *root)
+                            void *user, double lo, double glo, double hi, double ghi, double *root)
 {
     const double scale = fabs(s[H_T] - s[H_TPREV]);
     const int slo = ode_sgn(glo);
@@ -3050,8 +3053,8 @@ static int ode_event_refine(const ws_ode_method *m, double *s, size_t n, wheelse
  * or *found = 0 and *ga = g at the end of the step.  One pass of
  * EVENT_SAMPLES samples, then the refinement. */
 static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
-                        void *user, int direction, double ta, double *ga, int *found,
-                        double *t_root)
+                            void *user, int direction, double ta, double *ga, int *found,
+                            double *t_root)
 {
     const double tp = s[H_TPREV], tc = s[H_T], dir = tc > tp ? 1.0 : -1.0;
     double gta = *ga, root;
@@ -6023,13 +6026,15 @@ static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (RK45_A51 * k1[i] + RK45_A52 * k2[i] + RK45_A53 * k3[i])) + (h * RK45_A54) * k4[i];
+        ys[i] = (y[i] + h * (RK45_A51 * k1[i] + RK45_A52 * k2[i] + RK45_A53 * k3[i]))
+                + (h * RK45_A54) * k4[i];
     ++*calls;
     rc = f(ws_ode_stage_t(t, RK45_C5, h, t_new), ys, k5, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (RK45_A61 * k1[i] + RK45_A62 * k2[i] + RK45_A63 * k3[i] + RK45_A64 * k4[i]))
+        ys[i] = (y[i] + h * (RK45_A61 * k1[i] + RK45_A62 * k2[i] + RK45_A63 * k3[i]
+                             + RK45_A64 * k4[i]))
                 + (h * RK45_A65) * k5[i];
     ++*calls;
     rc = f(t_new, ys, k6, user);
@@ -6037,7 +6042,8 @@ static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h
         return rc;
     /* the new solution; its finiteness decides whether f sees it */
     for (i = 0; i < n; i++) {
-        ys[i] = (y[i] + h * (RK45_A71 * k1[i] + RK45_A73 * k3[i] + RK45_A74 * k4[i] + RK45_A75 * k5[i]))
+        ys[i] = (y[i] + h * (RK45_A71 * k1[i] + RK45_A73 * k3[i] + RK45_A74 * k4[i]
+                             + RK45_A75 * k5[i]))
                 + (h * RK45_A76) * k6[i];
         *bad |= !ws_finite(ys[i]);
     }
@@ -6060,7 +6066,8 @@ static double rk45_err2(const double *s, size_t n, double h)
     for (i = 0; i < n; i++) {
         const double ay = fabs(y[i]), an = fabs(ys[i]);
         const double sc = atol + rtol * (ay > an ? ay : an);
-        const double e = h * (RK45_E1 * k1[i] + RK45_E3 * k3[i] + RK45_E4 * k4[i] + RK45_E5 * k5[i] + RK45_E6 * k6[i] + RK45_E7 * k7[i])
+        const double e = h * (RK45_E1 * k1[i] + RK45_E3 * k3[i] + RK45_E4 * k4[i]
+                              + RK45_E5 * k5[i] + RK45_E6 * k6[i] + RK45_E7 * k7[i])
                          / sc;
         err2 += e * e;
     }
@@ -6076,10 +6083,12 @@ static void rk45_dense_coeffs(double *s, size_t n, double h)
     const double *k6 = ws_ode_cvec(s, n, RK45_V_K6), *k7 = ws_ode_cvec(s, n, RK45_V_K7);
     double *r5 = ws_ode_vec(s, n, RK45_V_R5);
     size_t i;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, RK45_V_R1), ws_ode_vec(s, n, RK45_V_R2), ws_ode_vec(s, n, RK45_V_R3),
-                         ws_ode_vec(s, n, RK45_V_R4), y, ys, k1, k7, h, n);
+    ws_ode_dense_hermite(ws_ode_vec(s, n, RK45_V_R1), ws_ode_vec(s, n, RK45_V_R2),
+                         ws_ode_vec(s, n, RK45_V_R3), ws_ode_vec(s, n, RK45_V_R4), y, ys, k1, k7, h,
+                         n);
     for (i = 0; i < n; i++)
-        r5[i] = h * (RK45_D1 * k1[i] + RK45_D3 * k3[i] + RK45_D4 * k4[i] + RK45_D5 * k5[i] + RK45_D6 * k6[i] + RK45_D7 * k7[i]);
+        r5[i] = h * (RK45_D1 * k1[i] + RK45_D3 * k3[i] + RK45_D4 * k4[i] + RK45_D5 * k5[i]
+                     + RK45_D6 * k6[i] + RK45_D7 * k7[i]);
 }
 
 static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
@@ -6109,7 +6118,8 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
             /* accepted: PI controller outside the dead band */
             double hnew = h;
             if (!(err2 >= RK45_DB_LO2 && err2 <= RK45_DB_HI2)) {
-                const double fac = pow(err2, 0.5 * RK45_PI_EXPO1) / pow(s[H_ERROLD], 0.5 * RK45_PI_BETA);
+                const double fac = pow(err2, 0.5 * RK45_PI_EXPO1)
+                                   / pow(s[H_ERROLD], 0.5 * RK45_PI_BETA);
                 hnew = ws_ode_resize(h, fac / RK45_SAFE, 1.0 / RK45_FAC_MAX, 1.0 / RK45_FAC_MIN);
             }
             s[H_ERROLD] = err2 > WS_ODE_ERR_OLD_MIN2 ? err2 : WS_ODE_ERR_OLD_MIN2;
@@ -6121,7 +6131,8 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
 
         /* rejected: error too large (err2 > 1), non-finite, or the RHS asked
          * for it */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err2, 0.5 * RK45_PI_EXPO1) / RK45_SAFE : 0.0,
+        rc = ws_ode_reject(s, &tr,
+                           rc == 0 && !bad ? pow(err2, 0.5 * RK45_PI_EXPO1) / RK45_SAFE : 0.0,
                            1.0 / RK45_FAC_MIN, RK45_FAC_MIN, RK45_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
@@ -6138,7 +6149,8 @@ static double rk45_dense(const double *s, size_t n, size_t i, double th)
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * r5)));
 }
 
-static const ws_ode_method RK45 = { RK45_MAGIC, RK45_NVEC, RK45_V_YS, RK45_V_R1, RK45_V_SCR, 0.2, rk45_step, rk45_dense };
+static const ws_ode_method RK45 = { RK45_MAGIC, RK45_NVEC, RK45_V_YS, RK45_V_R1, RK45_V_SCR,
+                                   0.2, rk45_step, rk45_dense };
 
 /* ------------------------------------------------------------- API */
 

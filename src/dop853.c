@@ -187,7 +187,7 @@ WS_ALWAYS_INLINE void dop_stage_state(double *s, size_t n, const dop_row *r, dou
 
 /* Calls f for stage `stage` at ts into k_stage; 0, > 0 (retry) or < 0. */
 static int dop_call(wheelset_rhs f, void *user, double *s, size_t n, unsigned stage, double ts,
-                int *calls)
+                    int *calls)
 {
     (*calls)++;
     return f(ts, ws_ode_cvec(s, n, DOP_V_YS), ws_ode_vec(s, n, stage), user);
@@ -243,8 +243,9 @@ static int dop_dense_coeffs(wheelset_rhs f, void *user, size_t n, double *s, dou
     size_t i;
     unsigned st;
     int rc = 0;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, DOP_V_R), ws_ode_vec(s, n, DOP_V_R + 1), ws_ode_vec(s, n, DOP_V_R + 2),
-                         ws_ode_vec(s, n, DOP_V_R + 3), ws_ode_cvec(s, n, DOP_V_Y), ys, ws_ode_cvec(s, n, 1),
+    ws_ode_dense_hermite(ws_ode_vec(s, n, DOP_V_R), ws_ode_vec(s, n, DOP_V_R + 1),
+                         ws_ode_vec(s, n, DOP_V_R + 2), ws_ode_vec(s, n, DOP_V_R + 3),
+                         ws_ode_cvec(s, n, DOP_V_Y), ys, ws_ode_cvec(s, n, 1),
                          ws_ode_cvec(s, n, 13), h, n);
     for (i = 0; i < n; i++)
         save[i] = ys[i];
@@ -294,8 +295,8 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
 #pragma GCC unroll 11
         for (st = 2; st <= 12; st++) {
             dop_stage_state(s, n, &DOP_A[st], h);
-            rc = dop_call(f, user, s, n, st, st == 12 ? t_new : ws_ode_stage_t(t, DOP_C[st], h, t_new),
-                      &calls);
+            rc = dop_call(f, user, s, n, st,
+                          st == 12 ? t_new : ws_ode_stage_t(t, DOP_C[st], h, t_new), &calls);
             if (rc != 0)
                 break;
         }
@@ -318,14 +319,15 @@ static int dop_step(wheelset_rhs f, void *user, size_t n, double *s)
             /* accepted: keep h inside the dead band */
             double hnew = h;
             if (!(err >= DOP_DB_LO && err <= DOP_DB_HI))
-                hnew = ws_ode_resize(h, pow(err, DOP_EXPO) / DOP_SAFE, 1.0 / DOP_FAC_MAX, 1.0 / DOP_FAC_MIN);
+                hnew = ws_ode_resize(h, pow(err, DOP_EXPO) / DOP_SAFE, 1.0 / DOP_FAC_MAX,
+                                     1.0 / DOP_FAC_MIN);
             ws_ode_accept(s, n, &tr, DOP_V_YS, 13, hnew);
             return WHEELSET_OK;
         }
 
         /* rejected: err > 1, non-finite, or f asked for a smaller step */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, DOP_EXPO) / DOP_SAFE : 0.0, 1.0 / DOP_FAC_MIN,
-                           DOP_FAC_MIN, DOP_MAX_CONSEC_REJECT);
+        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err, DOP_EXPO) / DOP_SAFE : 0.0,
+                           1.0 / DOP_FAC_MIN, DOP_FAC_MIN, DOP_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
     }
@@ -345,7 +347,8 @@ static double dop_dense(const double *s, size_t n, size_t i, double th)
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * conpar)));
 }
 
-static const ws_ode_method DOP853 = { DOP_MAGIC, DOP_NVEC, DOP_V_YS, DOP_V_R, DOP_V_SCR, 0.125, dop_step, dop_dense };
+static const ws_ode_method DOP853 = { DOP_MAGIC, DOP_NVEC, DOP_V_YS, DOP_V_R, DOP_V_SCR,
+                                      0.125, dop_step, dop_dense };
 
 /* ------------------------------------------------------------------ API */
 

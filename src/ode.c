@@ -201,7 +201,7 @@ static int ode_read_opts(const wheelset_rk45_opts *o, ode_cfg *c)
  * exponent; uses the vectors F1 and ys.  Returns the signed step, or 0.0
  * with *rc set on a callback stop. */
 static double ode_initial_step(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n,
-                           double *s, int *rc)
+                               double *s, int *rc)
 {
     const double *y = ws_ode_cvec(s, n, WS_ODE_V_Y), *f0 = ws_ode_cvec(s, n, WS_ODE_V_F0);
     double *y1 = ws_ode_vec(s, n, m->v_ys), *f1 = ws_ode_vec(s, n, WS_ODE_V_F1);
@@ -262,8 +262,8 @@ static double ode_initial_step(const ws_ode_method *m, wheelset_rhs f, void *use
  * output, for the stepping interface); f(t0, y0) and the starting step
  * unless t_end == t0. */
 static int ode_start(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double t0,
-                 const double *y0, double t_end, const wheelset_rk45_opts *opts, double *s,
-                 int dense)
+                     const double *y0, double t_end, const wheelset_rk45_opts *opts, double *s,
+                     int dense)
 {
     ode_cfg c;
     double *y, *f0, h;
@@ -358,18 +358,18 @@ typedef struct ode_stop {
 } ode_stop;
 
 static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
-                   double t, double *val);
+                       double t, double *val);
 static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
-                        void *user, int direction, double ta, double *ga, int *found,
-                        double *t_root);
+                            void *user, int direction, double ta, double *ga, int *found,
+                            double *t_root);
 
 /* The driver of both methods, with a terminal event (stop != NULL: the
  * state keeps the dense output, g is evaluated at the start point and
  * searched in every accepted step; WHEELSET_EVENT with *t, y at the first
  * root) or without. */
 static int ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t n, double *t,
-                 double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
-                 double *work, wheelset_rk45_stats *stats)
+                     double t_end, double *y, const wheelset_rk45_opts *opts, const ode_stop *stop,
+                     double *work, wheelset_rk45_stats *stats)
 {
     double ga = 0.0, root = 0.0;
     int rc, found = 0;
@@ -390,7 +390,7 @@ static int ode_drive(const ws_ode_method *m, wheelset_rhs f, void *user, size_t 
             if (stop) {
                 /* ga: g at the start of the step, then at its end */
                 rc = ode_event_search(m, work, n, stop->g, stop->user, stop->direction,
-                                  work[H_TPREV], &ga, &found, &root);
+                                      work[H_TPREV], &ga, &found, &root);
                 if (rc != WHEELSET_OK || found)
                     break;
             }
@@ -542,7 +542,7 @@ static int ode_sgn(double g)
 /* g on the interpolant at t; EDOMAIN when the interpolant is not finite,
  * ECALLBACK for a non-zero return or a non-finite value. */
 static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_event g, void *user,
-                   double t, double *val)
+                       double t, double *val)
 {
     double *scr = ws_ode_vec(s, n, m->v_scr);
     double v = 0.0;
@@ -559,7 +559,7 @@ static int ode_event_g(const ws_ode_method *m, double *s, size_t n, wheelset_eve
  * 0: Illinois (modified regula falsi) with a bisection safeguard.  Returns
  * the end of the final bracket on the far side of the sign change. */
 static int ode_event_refine(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
-                        void *user, double lo, double glo, double hi, double ghi, double *root)
+                            void *user, double lo, double glo, double hi, double ghi, double *root)
 {
     const double scale = fabs(s[H_T] - s[H_TPREV]);
     const int slo = ode_sgn(glo);
@@ -608,8 +608,8 @@ static int ode_event_refine(const ws_ode_method *m, double *s, size_t n, wheelse
  * or *found = 0 and *ga = g at the end of the step.  One pass of
  * EVENT_SAMPLES samples, then the refinement. */
 static int ode_event_search(const ws_ode_method *m, double *s, size_t n, wheelset_event g,
-                        void *user, int direction, double ta, double *ga, int *found,
-                        double *t_root)
+                            void *user, int direction, double ta, double *ga, int *found,
+                            double *t_root)
 {
     const double tp = s[H_TPREV], tc = s[H_T], dir = tc > tp ? 1.0 : -1.0;
     double gta = *ga, root;

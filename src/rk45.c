@@ -144,13 +144,15 @@ static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (RK45_A51 * k1[i] + RK45_A52 * k2[i] + RK45_A53 * k3[i])) + (h * RK45_A54) * k4[i];
+        ys[i] = (y[i] + h * (RK45_A51 * k1[i] + RK45_A52 * k2[i] + RK45_A53 * k3[i]))
+                + (h * RK45_A54) * k4[i];
     ++*calls;
     rc = f(ws_ode_stage_t(t, RK45_C5, h, t_new), ys, k5, user);
     if (rc != 0)
         return rc;
     for (i = 0; i < n; i++)
-        ys[i] = (y[i] + h * (RK45_A61 * k1[i] + RK45_A62 * k2[i] + RK45_A63 * k3[i] + RK45_A64 * k4[i]))
+        ys[i] = (y[i] + h * (RK45_A61 * k1[i] + RK45_A62 * k2[i] + RK45_A63 * k3[i]
+                             + RK45_A64 * k4[i]))
                 + (h * RK45_A65) * k5[i];
     ++*calls;
     rc = f(t_new, ys, k6, user);
@@ -158,7 +160,8 @@ static int rk45_stages(wheelset_rhs f, void *user, size_t n, double *s, double h
         return rc;
     /* the new solution; its finiteness decides whether f sees it */
     for (i = 0; i < n; i++) {
-        ys[i] = (y[i] + h * (RK45_A71 * k1[i] + RK45_A73 * k3[i] + RK45_A74 * k4[i] + RK45_A75 * k5[i]))
+        ys[i] = (y[i] + h * (RK45_A71 * k1[i] + RK45_A73 * k3[i] + RK45_A74 * k4[i]
+                             + RK45_A75 * k5[i]))
                 + (h * RK45_A76) * k6[i];
         *bad |= !ws_finite(ys[i]);
     }
@@ -181,7 +184,8 @@ static double rk45_err2(const double *s, size_t n, double h)
     for (i = 0; i < n; i++) {
         const double ay = fabs(y[i]), an = fabs(ys[i]);
         const double sc = atol + rtol * (ay > an ? ay : an);
-        const double e = h * (RK45_E1 * k1[i] + RK45_E3 * k3[i] + RK45_E4 * k4[i] + RK45_E5 * k5[i] + RK45_E6 * k6[i] + RK45_E7 * k7[i])
+        const double e = h * (RK45_E1 * k1[i] + RK45_E3 * k3[i] + RK45_E4 * k4[i]
+                              + RK45_E5 * k5[i] + RK45_E6 * k6[i] + RK45_E7 * k7[i])
                          / sc;
         err2 += e * e;
     }
@@ -197,10 +201,12 @@ static void rk45_dense_coeffs(double *s, size_t n, double h)
     const double *k6 = ws_ode_cvec(s, n, RK45_V_K6), *k7 = ws_ode_cvec(s, n, RK45_V_K7);
     double *r5 = ws_ode_vec(s, n, RK45_V_R5);
     size_t i;
-    ws_ode_dense_hermite(ws_ode_vec(s, n, RK45_V_R1), ws_ode_vec(s, n, RK45_V_R2), ws_ode_vec(s, n, RK45_V_R3),
-                         ws_ode_vec(s, n, RK45_V_R4), y, ys, k1, k7, h, n);
+    ws_ode_dense_hermite(ws_ode_vec(s, n, RK45_V_R1), ws_ode_vec(s, n, RK45_V_R2),
+                         ws_ode_vec(s, n, RK45_V_R3), ws_ode_vec(s, n, RK45_V_R4), y, ys, k1, k7, h,
+                         n);
     for (i = 0; i < n; i++)
-        r5[i] = h * (RK45_D1 * k1[i] + RK45_D3 * k3[i] + RK45_D4 * k4[i] + RK45_D5 * k5[i] + RK45_D6 * k6[i] + RK45_D7 * k7[i]);
+        r5[i] = h * (RK45_D1 * k1[i] + RK45_D3 * k3[i] + RK45_D4 * k4[i] + RK45_D5 * k5[i]
+                     + RK45_D6 * k6[i] + RK45_D7 * k7[i]);
 }
 
 static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
@@ -230,7 +236,8 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
             /* accepted: PI controller outside the dead band */
             double hnew = h;
             if (!(err2 >= RK45_DB_LO2 && err2 <= RK45_DB_HI2)) {
-                const double fac = pow(err2, 0.5 * RK45_PI_EXPO1) / pow(s[H_ERROLD], 0.5 * RK45_PI_BETA);
+                const double fac = pow(err2, 0.5 * RK45_PI_EXPO1)
+                                   / pow(s[H_ERROLD], 0.5 * RK45_PI_BETA);
                 hnew = ws_ode_resize(h, fac / RK45_SAFE, 1.0 / RK45_FAC_MAX, 1.0 / RK45_FAC_MIN);
             }
             s[H_ERROLD] = err2 > WS_ODE_ERR_OLD_MIN2 ? err2 : WS_ODE_ERR_OLD_MIN2;
@@ -242,7 +249,8 @@ static int rk45_step(wheelset_rhs f, void *user, size_t n, double *s)
 
         /* rejected: error too large (err2 > 1), non-finite, or the RHS asked
          * for it */
-        rc = ws_ode_reject(s, &tr, rc == 0 && !bad ? pow(err2, 0.5 * RK45_PI_EXPO1) / RK45_SAFE : 0.0,
+        rc = ws_ode_reject(s, &tr,
+                           rc == 0 && !bad ? pow(err2, 0.5 * RK45_PI_EXPO1) / RK45_SAFE : 0.0,
                            1.0 / RK45_FAC_MIN, RK45_FAC_MIN, RK45_MAX_CONSEC_REJECT);
         if (rc != WHEELSET_OK)
             return rc;
@@ -259,7 +267,8 @@ static double rk45_dense(const double *s, size_t n, size_t i, double th)
     return r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * r5)));
 }
 
-static const ws_ode_method RK45 = { RK45_MAGIC, RK45_NVEC, RK45_V_YS, RK45_V_R1, RK45_V_SCR, 0.2, rk45_step, rk45_dense };
+static const ws_ode_method RK45 = { RK45_MAGIC, RK45_NVEC, RK45_V_YS, RK45_V_R1, RK45_V_SCR,
+                                   0.2, rk45_step, rk45_dense };
 
 /* ------------------------------------------------------------- API */
 
