@@ -37,12 +37,14 @@ int main(void)
     wheelset_model m;
     wheelset_contact c;
     double omega, lambda0, lambda, T, A_max, X[2], J[4], y[2], t = 0.0;
-    double work[20 + 16 * 2];
+    double work[20 + 16 * 2]; /* wheelset_rk45_work_len(2) doubles, checked below */
     const double A = 0.01;                    /* yaw amplitude [rad] */
     const double psi = 0.005, theta = 2e-4;  /* a state: yaw, pitch [rad] */
     wheelset_rk45_opts opts = WHEELSET_RK45_OPTS_INIT;
     int rc;
 
+    if (wheelset_rk45_work_len(2) > sizeof work / sizeof work[0])
+        return 1;
     g.alpha = atan(1.0 / 40.0); /* conicity 1:40 */
     check(wheelset_model_from_geometry(&g, &m), "model");
     printf("model: h = %.6f, k = %.6f, l = %.6f, V = %.6f 1/s\n", m.h, m.k, m.l, m.V);

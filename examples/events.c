@@ -43,6 +43,8 @@ int main(void)
     size_t i;
     int bad = 0;
 
+    if (wheelset_rk45_work_len(2) > sizeof work / sizeof work[0])
+        return 1;
     g.R = 0.46;
     g.alpha = atan(1.0 / 40.0);
     g.r = 0.3;
