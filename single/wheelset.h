@@ -254,11 +254,12 @@ WHEELSET_API int wheelset_rhs_XT(double t, const double *y, double *dydt, void *
  * below 1e-13 relative to the largest entry of each row, or where an entry
  * is ill-conditioned in psi, theta, h, k - 1 + l, 1 - l (next to the
  * singular curves and the tangency, or with k - 1 + l near 1e-15) below
- * 0.4 DBL_EPSILON times its condition number (tests/test_jacobian.c,
- * against an mpmath reference); cost 1.1 to 1.6 evaluations of the field
- * in instructions, 1.0 to 2.0 timed (bench/bench_fields.c).  The same domain, checks
- * and codes as wheelset_field_X, _Z, _Y; also ESINGULAR (X, Y) or EDOMAIN
- * (Z) where an entry would overflow.  J is untouched on error.
+ * 4 DBL_EPSILON times its condition number (measured: at most 0.4;
+ * tests/test_jacobian.c, against an mpmath reference); cost 1.1 to 1.6
+ * evaluations of the field in instructions, 1.0 to 2.0 timed
+ * (bench/bench_fields.c).  The same domain, checks and codes as
+ * wheelset_field_X, _Z, _Y; also ESINGULAR (X, Y) or EDOMAIN (Z) where an
+ * entry would overflow.  J is untouched on error.
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ESINGULAR. */
 WHEELSET_API int wheelset_jacobian_X(const wheelset_model *m, double psi, double theta, double J[4]);
 WHEELSET_API int wheelset_jacobian_Y(const wheelset_model *m, const double q[4], double J[16]);
