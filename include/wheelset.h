@@ -783,9 +783,11 @@ WHEELSET_API int wheelset_wavelength_sens(const wheelset_geometry *g, double A, 
  * within rounding of zero are decided in double-double; on the period's
  * reference models 500 of 508 exact, the rest 1 ulp below).  Bounded work: a
  * bisection on the bit patterns (at most 63 steps) of the predicate of
- * wheelset_period (at most 208 orbit evaluations each).  Errors: EINVAL
+ * wheelset_period (at most 208 orbit evaluations each), then one
+ * wheelset_period at the result, which must succeed.  Errors: EINVAL
  * (NULL, non-physical m), EDOMAIN (no verifiable positive amplitude: only
- * for models far outside the box of wheelset_period, e.g. h > 1e20).
+ * for models far outside the box of wheelset_period, e.g. h > 1e20, or
+ * k = 2e301 where the period's quadrature fails at every tiny A).
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
 

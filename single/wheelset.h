@@ -816,9 +816,11 @@ WHEELSET_API int wheelset_wavelength_sens(const wheelset_geometry *g, double A, 
  * within rounding of zero are decided in double-double; on the period's
  * reference models 500 of 508 exact, the rest 1 ulp below).  Bounded work: a
  * bisection on the bit patterns (at most 63 steps) of the predicate of
- * wheelset_period (at most 208 orbit evaluations each).  Errors: EINVAL
+ * wheelset_period (at most 208 orbit evaluations each), then one
+ * wheelset_period at the result, which must succeed.  Errors: EINVAL
  * (NULL, non-physical m), EDOMAIN (no verifiable positive amplitude: only
- * for models far outside the box of wheelset_period, e.g. h > 1e20).
+ * for models far outside the box of wheelset_period, e.g. h > 1e20, or
+ * k = 2e301 where the period's quadrature fails at every tiny A).
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN. */
 WHEELSET_API int wheelset_max_amplitude(const wheelset_model *m, double *A_max);
 
@@ -5432,6 +5434,14 @@ int wheelset_max_amplitude(const wheelset_model *m, double *A_max)
      * outside the documented box, e.g. h > 1e20) cannot be verified */
     if (lo.d < WS_UNSEEN_AMPLITUDE)
         return WHEELSET_EDOMAIN;
+    /* wheelset_period must succeed at A_max: far outside the box its
+     * quadrature can fail where the predicate holds (fuzz_beyond: h = 1e-8,
+     * k = 2e301, l = -8, A_max = 2e-150), and then no amplitude is verified */
+    {
+        double VT;
+        if (ws_period_any(m, lo.d, &VT) != WHEELSET_OK)
+            return WHEELSET_EDOMAIN;
+    }
     *A_max = lo.d;
     return WHEELSET_OK;
 }

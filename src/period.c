@@ -1554,6 +1554,14 @@ int wheelset_max_amplitude(const wheelset_model *m, double *A_max)
      * outside the documented box, e.g. h > 1e20) cannot be verified */
     if (lo.d < WS_UNSEEN_AMPLITUDE)
         return WHEELSET_EDOMAIN;
+    /* wheelset_period must succeed at A_max: far outside the box its
+     * quadrature can fail where the predicate holds (fuzz_beyond: h = 1e-8,
+     * k = 2e301, l = -8, A_max = 2e-150), and then no amplitude is verified */
+    {
+        double VT;
+        if (ws_period_any(m, lo.d, &VT) != WHEELSET_OK)
+            return WHEELSET_EDOMAIN;
+    }
     *A_max = lo.d;
     return WHEELSET_OK;
 }

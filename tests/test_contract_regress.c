@@ -311,6 +311,22 @@ static void test_F10_kl_sign_exact(void **state)
     assert_int_equal(wheelset_contact_solve(&m, 0.0, 0.0, &c), WHEELSET_EINVAL);
 }
 
+/* F11 (fuzz_beyond in CI): far outside the box, the predicate of
+ * wheelset_max_amplitude held at 2e-150 while wheelset_period failed at
+ * every tiny A; A_max must be an amplitude the period verifies. */
+static void test_F11_amax_verified_by_period(void **state)
+{
+    const wheelset_model m = { 1e-8, 2.0421693454608858e301, -7.96923828125, 7.903564453125 };
+    double a = -1.0, T = -1.0;
+    int rc;
+    (void)state;
+    rc = wheelset_max_amplitude(&m, &a);
+    if (rc == WHEELSET_OK)
+        assert_int_equal(wheelset_period(&m, a, &T), WHEELSET_OK);
+    else
+        assert_true(rc == WHEELSET_EDOMAIN && a == -1.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -322,6 +338,7 @@ int main(void)
         cmocka_unit_test(test_F6_failed_init_invalidates),
         cmocka_unit_test(test_F9_null_output_before_domain),
         cmocka_unit_test(test_F10_kl_sign_exact),
+        cmocka_unit_test(test_F11_amax_verified_by_period),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
