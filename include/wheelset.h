@@ -768,7 +768,9 @@ WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, doubl
  * wheelset_model_from_geometry.  Outputs untouched on error.  Errors:
  * EINVAL (NULL, non-finite A, non-physical model or geometry), EDOMAIN as
  * wheelset_period (V = 0 for the period, |A| > A_max, overflow), ENOCONV as
- * wheelset_period or when the partials' quadrature sums do not settle.
+ * wheelset_period, or when the partials' quadrature sums do not settle
+ * where T (lambda) is fine: where wheelset_period (wheelset_wavelength)
+ * refuses, its own code is returned.
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT[5]);
 WHEELSET_API int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambda,

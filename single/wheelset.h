@@ -801,7 +801,9 @@ WHEELSET_API int wheelset_wavelength(const wheelset_geometry *g, double A, doubl
  * wheelset_model_from_geometry.  Outputs untouched on error.  Errors:
  * EINVAL (NULL, non-finite A, non-physical model or geometry), EDOMAIN as
  * wheelset_period (V = 0 for the period, |A| > A_max, overflow), ENOCONV as
- * wheelset_period or when the partials' quadrature sums do not settle.
+ * wheelset_period, or when the partials' quadrature sums do not settle
+ * where T (lambda) is fine: where wheelset_period (wheelset_wavelength)
+ * refuses, its own code is returned.
  * Error codes: WHEELSET_EINVAL, WHEELSET_EDOMAIN, WHEELSET_ENOCONV. */
 WHEELSET_API int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT[5]);
 WHEELSET_API int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambda,
@@ -5558,7 +5560,9 @@ static int ws_period_any_s(const wheelset_model *m, double A, double X[WS_NV])
  * (A = 0: dT/dA = 0).
  * Errors: EINVAL for NULL, non-finite A or a non-physical model; EDOMAIN as
  * wheelset_period (V = 0, |A| above A_max, overflow of T or a partial);
- * ENOCONV as wheelset_period, or when the partials do not settle.
+ * ENOCONV as wheelset_period, or when the partials do not settle (where
+ * they do not, wheelset_period's own code is returned if it refuses: its
+ * EDOMAIN for a T that overflows wins over the partials' ENOCONV).
  * Work: that of wheelset_period plus one dual evaluation per quadrature
  * node (and per partial-only halving/panel).
  */
@@ -5571,6 +5575,12 @@ int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT
     if (m->V == 0.0)
         return WHEELSET_EDOMAIN;
     rc = ws_period_any_s(m, A, X);
+    if (rc == WHEELSET_ENOCONV) { /* the period's own refusal comes first */
+        double t;
+        int rp = wheelset_period(m, A, &t);
+        if (rp != WHEELSET_OK)
+            return rp;
+    }
     if (rc != WHEELSET_OK)
         return rc;
     aV = fabs(m->V);
@@ -5605,6 +5615,12 @@ int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambd
     if (!lambda || !dl || !ws_finite(A) || wheelset_model_from_geometry(g, &m) != WHEELSET_OK)
         return WHEELSET_EINVAL;
     rc = ws_period_any_s(&m, A, X);
+    if (rc == WHEELSET_ENOCONV) { /* the wavelength's own refusal comes first */
+        double t;
+        int rp = wheelset_wavelength(g, A, &t);
+        if (rp != WHEELSET_OK)
+            return rp;
+    }
     if (rc != WHEELSET_OK)
         return rc;
     h = m.h;

@@ -327,6 +327,33 @@ static void test_F11_amax_verified_by_period(void **state)
         assert_true(rc == WHEELSET_EDOMAIN && a == -1.0);
 }
 
+/* F12 (fuzz_beyond in CI): far outside the box, with a subnormal V the
+ * period T = |V| T/|V| overflows (wheelset_period: EDOMAIN), while the
+ * partials' sums did not settle (ENOCONV); the sensitivity functions must
+ * return the period's own refusal, and may refuse with ENOCONV only where
+ * the period itself is fine. */
+static void test_F12_sens_takes_the_period_refusal(void **state)
+{
+    wheelset_model m = { 7.5560014310154563e+78, 1.470703125, 0.024994793618920156,
+                         -1.9268560187808615e-322 };
+    const double A = 1.0160931632774015e-79;
+    double T = -1.0, dT[5] = { -1.0, -1.0, -1.0, -1.0, -1.0 }, T1 = -1.0;
+    int rp, rs, i;
+    (void)state;
+    rp = wheelset_period(&m, A, &T);
+    assert_int_equal(rp, WHEELSET_EDOMAIN);
+    assert_int_equal(wheelset_period_sens(&m, A, &T, dT), rp);
+    assert_true(T == -1.0);
+    for (i = 0; i < 5; i++)
+        assert_true(dT[i] == -1.0);
+    m.V = 1.0; /* T is fine now: any refusal of the partials is theirs */
+    assert_int_equal(wheelset_period(&m, A, &T1), WHEELSET_OK);
+    rs = wheelset_period_sens(&m, A, &T, dT);
+    assert_true(rs == WHEELSET_OK || rs == WHEELSET_ENOCONV || rs == WHEELSET_EDOMAIN);
+    if (rs == WHEELSET_OK)
+        assert_true(T == T1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -339,6 +366,7 @@ int main(void)
         cmocka_unit_test(test_F9_null_output_before_domain),
         cmocka_unit_test(test_F10_kl_sign_exact),
         cmocka_unit_test(test_F11_amax_verified_by_period),
+        cmocka_unit_test(test_F12_sens_takes_the_period_refusal),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
