@@ -816,10 +816,10 @@ WHEELSET_API int wheelset_wavelength_sens(const wheelset_geometry *g, double A, 
  * wheelset_period succeeds at A_max and returns EDOMAIN above it.  Depends on
  * h, k, l only.  Accuracy: within a few ulp of the true boundary (margins
  * within rounding of zero are decided in double-double; on the period's
- * reference models 500 of 508 exact, the rest 1 ulp below).  Bounded work: a
- * bisection on the bit patterns (at most 63 steps) of the predicate of
- * wheelset_period (at most 208 orbit evaluations each), then one
- * wheelset_period at the result, which must succeed.  Errors: EINVAL
+ * reference models 499 of 508 exact, the other 9 one ulp below).
+ * Bounded work: a bisection on the bit patterns (at most 63 steps) of the
+ * predicate of wheelset_period (at most 208 orbit evaluations each), then
+ * one wheelset_period at the result, which must succeed.  Errors: EINVAL
  * (NULL, non-physical m), EDOMAIN (no verifiable positive amplitude: only
  * for models far outside the box of wheelset_period, e.g. h > 1e20, or
  * k = 2e301 where the period's quadrature fails at every tiny A).
@@ -931,6 +931,14 @@ static inline int ws_all_finite(const double *x, size_t n)
 static inline double ws_kl(const wheelset_model *m)
 {
     return m->l >= 0.5 ? m->k - (1.0 - m->l) : (m->k - 1.0) + m->l;
+}
+
+/* |V|/omega = h (1 - l) sqrt(k - 1 + l) ((3.1.16), (3.1.19)): the linear
+ * time scale, shared by wheelset_omega and the period's T(0) = 2 pi of it
+ * over |V|. */
+static inline double ws_linear_scale(const wheelset_model *m)
+{
+    return m->h * (1.0 - m->l) * sqrt(ws_kl(m));
 }
 
 /* mu/omega^2 and nu of the corrected field (3.2.16), closed forms derived
@@ -1121,7 +1129,7 @@ int wheelset_omega(const wheelset_model *m, double *omega)
     double w;
     if (wheelset_model_check(m) != WHEELSET_OK || !omega)
         return WHEELSET_EINVAL;
-    w = fabs(m->V) / (m->h * (1.0 - m->l) * sqrt(ws_kl(m)));
+    w = fabs(m->V) / ws_linear_scale(m);
     if (!ws_finite(w))
         return WHEELSET_EDOMAIN;
     *omega = w;
@@ -5242,7 +5250,7 @@ static int ws_period_scaled(const wheelset_model *m, double A, double *VT)
 /* |V| T at A = 0: 2 pi h (1 - l) sqrt(k - 1 + l) (= |V| 2 pi/omega). */
 static double ws_period_scaled0(const wheelset_model *m)
 {
-    return 2.0 * WS_PI * m->h * (1.0 - m->l) * sqrt(ws_kl(m));
+    return 2.0 * WS_PI * ws_linear_scale(m);
 }
 
 /* |V| T for any finite A (negative A: the orbit of |A|). */
@@ -5544,6 +5552,13 @@ static int ws_period_any_s(const wheelset_model *m, double A, double X[WS_NV])
     return rc;
 }
 
+/* Where the partials have not settled (ENOCONV): the value's own refusal,
+ * if it refuses (EDOMAIN for a T that overflows), else ENOCONV (F12). */
+static int ws_partials_refusal(int rc_value)
+{
+    return rc_value != WHEELSET_OK ? rc_value : WHEELSET_ENOCONV;
+}
+
 /*
  * Method: |V| T depends on (A, h, k, l) only, so dT/dV = -T/V exactly; the
  * other partials are differentiated under the integral sign: the integrand
@@ -5568,19 +5583,15 @@ static int ws_period_any_s(const wheelset_model *m, double A, double X[WS_NV])
  */
 int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT[5])
 {
-    double X[WS_NV], aV, v, d[5];
+    double X[WS_NV], aV, v, d[5], t;
     int rc, i;
     if (wheelset_model_check(m) != WHEELSET_OK || !T || !dT || !ws_finite(A))
         return WHEELSET_EINVAL;
     if (m->V == 0.0)
         return WHEELSET_EDOMAIN;
     rc = ws_period_any_s(m, A, X);
-    if (rc == WHEELSET_ENOCONV) { /* the period's own refusal comes first */
-        double t;
-        int rp = wheelset_period(m, A, &t);
-        if (rp != WHEELSET_OK)
-            return rp;
-    }
+    if (rc == WHEELSET_ENOCONV) /* the period's own refusal comes first */
+        rc = ws_partials_refusal(wheelset_period(m, A, &t));
     if (rc != WHEELSET_OK)
         return rc;
     aV = fabs(m->V);
@@ -5610,17 +5621,13 @@ int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT
 int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambda, double dl[6])
 {
     wheelset_model m;
-    double X[WS_NV], h, d, v, r[6];
+    double X[WS_NV], h, d, v, r[6], t;
     int rc;
     if (!lambda || !dl || !ws_finite(A) || wheelset_model_from_geometry(g, &m) != WHEELSET_OK)
         return WHEELSET_EINVAL;
     rc = ws_period_any_s(&m, A, X);
-    if (rc == WHEELSET_ENOCONV) { /* the wavelength's own refusal comes first */
-        double t;
-        int rp = wheelset_wavelength(g, A, &t);
-        if (rp != WHEELSET_OK)
-            return rp;
-    }
+    if (rc == WHEELSET_ENOCONV) /* the wavelength's own refusal comes first */
+        rc = ws_partials_refusal(wheelset_wavelength(g, A, &t));
     if (rc != WHEELSET_OK)
         return rc;
     h = m.h;

@@ -11,7 +11,7 @@ int wheelset_omega(const wheelset_model *m, double *omega)
     double w;
     if (wheelset_model_check(m) != WHEELSET_OK || !omega)
         return WHEELSET_EINVAL;
-    w = fabs(m->V) / (m->h * (1.0 - m->l) * sqrt(ws_kl(m)));
+    w = fabs(m->V) / ws_linear_scale(m);
     if (!ws_finite(w))
         return WHEELSET_EDOMAIN;
     *omega = w;

@@ -66,6 +66,14 @@ static inline double ws_kl(const wheelset_model *m)
     return m->l >= 0.5 ? m->k - (1.0 - m->l) : (m->k - 1.0) + m->l;
 }
 
+/* |V|/omega = h (1 - l) sqrt(k - 1 + l) ((3.1.16), (3.1.19)): the linear
+ * time scale, shared by wheelset_omega and the period's T(0) = 2 pi of it
+ * over |V|. */
+static inline double ws_linear_scale(const wheelset_model *m)
+{
+    return m->h * (1.0 - m->l) * sqrt(ws_kl(m));
+}
+
 /* mu/omega^2 and nu of the corrected field (3.2.16), closed forms derived
  * with sympy (tests/derive/cubic_coeffs.py); one_l = 1 - l, kl = k - 1 + l
  * (ws_kl), h2 = h^2.  Shared by wheelset_cubic_coeffs and the period's

@@ -1360,7 +1360,7 @@ static int ws_period_scaled(const wheelset_model *m, double A, double *VT)
 /* |V| T at A = 0: 2 pi h (1 - l) sqrt(k - 1 + l) (= |V| 2 pi/omega). */
 static double ws_period_scaled0(const wheelset_model *m)
 {
-    return 2.0 * WS_PI * m->h * (1.0 - m->l) * sqrt(ws_kl(m));
+    return 2.0 * WS_PI * ws_linear_scale(m);
 }
 
 /* |V| T for any finite A (negative A: the orbit of |A|). */
@@ -1662,6 +1662,13 @@ static int ws_period_any_s(const wheelset_model *m, double A, double X[WS_NV])
     return rc;
 }
 
+/* Where the partials have not settled (ENOCONV): the value's own refusal,
+ * if it refuses (EDOMAIN for a T that overflows), else ENOCONV (F12). */
+static int ws_partials_refusal(int rc_value)
+{
+    return rc_value != WHEELSET_OK ? rc_value : WHEELSET_ENOCONV;
+}
+
 /*
  * Method: |V| T depends on (A, h, k, l) only, so dT/dV = -T/V exactly; the
  * other partials are differentiated under the integral sign: the integrand
@@ -1686,19 +1693,15 @@ static int ws_period_any_s(const wheelset_model *m, double A, double X[WS_NV])
  */
 int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT[5])
 {
-    double X[WS_NV], aV, v, d[5];
+    double X[WS_NV], aV, v, d[5], t;
     int rc, i;
     if (wheelset_model_check(m) != WHEELSET_OK || !T || !dT || !ws_finite(A))
         return WHEELSET_EINVAL;
     if (m->V == 0.0)
         return WHEELSET_EDOMAIN;
     rc = ws_period_any_s(m, A, X);
-    if (rc == WHEELSET_ENOCONV) { /* the period's own refusal comes first */
-        double t;
-        int rp = wheelset_period(m, A, &t);
-        if (rp != WHEELSET_OK)
-            return rp;
-    }
+    if (rc == WHEELSET_ENOCONV) /* the period's own refusal comes first */
+        rc = ws_partials_refusal(wheelset_period(m, A, &t));
     if (rc != WHEELSET_OK)
         return rc;
     aV = fabs(m->V);
@@ -1728,17 +1731,13 @@ int wheelset_period_sens(const wheelset_model *m, double A, double *T, double dT
 int wheelset_wavelength_sens(const wheelset_geometry *g, double A, double *lambda, double dl[6])
 {
     wheelset_model m;
-    double X[WS_NV], h, d, v, r[6];
+    double X[WS_NV], h, d, v, r[6], t;
     int rc;
     if (!lambda || !dl || !ws_finite(A) || wheelset_model_from_geometry(g, &m) != WHEELSET_OK)
         return WHEELSET_EINVAL;
     rc = ws_period_any_s(&m, A, X);
-    if (rc == WHEELSET_ENOCONV) { /* the wavelength's own refusal comes first */
-        double t;
-        int rp = wheelset_wavelength(g, A, &t);
-        if (rp != WHEELSET_OK)
-            return rp;
-    }
+    if (rc == WHEELSET_ENOCONV) /* the wavelength's own refusal comes first */
+        rc = ws_partials_refusal(wheelset_wavelength(g, A, &t));
     if (rc != WHEELSET_OK)
         return rc;
     h = m.h;
