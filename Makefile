@@ -58,6 +58,11 @@ TEST_BIN    := $(patsubst tests/%.c,$(BUILD)/tests/%,$(TEST_SRC))
 ORACLE_SRC  := $(wildcard tests/oracle/*.c)
 ORACLE_OBJ  := $(patsubst tests/oracle/%.c,$(BUILD)/tests/oracle/%.o,$(ORACLE_SRC))
 TEST_CFLAGS := $(CSTD) -O2 -g -ffp-contract=off $(WARN) $(CFLAGS_EXTRA)
+# The unit-test programs: -O1 compiles them in half the time of -O2 and
+# they run as fast (their time is spent in the library, built -O2 as
+# shipped); the floating-point semantics are the same (-ffp-contract=off,
+# no -ffast-math), so the results are too.
+UNIT_CFLAGS := $(CSTD) -O1 -g -ffp-contract=off $(WARN) $(CFLAGS_EXTRA)
 
 # The command-line tool wheelset(1), part of `all` (install needs it);
 # `make demo` runs its report for the standard wheelset.
@@ -134,7 +139,7 @@ $(BUILD)/tests/oracle/%.o: tests/oracle/%.c tests/oracle/*.h
 $(BUILD)/tests/%: tests/%.c $(STATIC) $(ORACLE_OBJ) $(wildcard tests/*.h tests/oracle/*.h tests/reference/*.h) include/wheelset.h \
                   $(BUILD)/tests/documented_codes.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) -Itests -I$(BUILD)/tests $(TEST_CFLAGS) $< $(ORACLE_OBJ) $(STATIC) -lcmocka -lm $(TEST_LDLIBS) $(LDFLAGS_EXTRA) -o $@
+	$(CC) $(CPPFLAGS) -Itests -I$(BUILD)/tests $(UNIT_CFLAGS) $< $(ORACLE_OBJ) $(STATIC) -lcmocka -lm $(TEST_LDLIBS) $(LDFLAGS_EXTRA) -o $@
 
 # The header alone compiles as C89, C99, C11 and, when a C++ compiler is
 # present, as C++98 and C++17, all with -Wall -Wextra -pedantic -Werror.
@@ -192,12 +197,17 @@ CHECK_EXTRA :=
 CHECK_ALL_EXTRA :=
 -include $(sort $(wildcard mk/*.mk))
 
-# $(call ws_check,GATES): the recipe of both tiers.
+# $(call ws_check,GATES): the recipe of both tiers.  The builds, the gates
+# and the test programs run WS_JOBS at a time (default: the number of CPUs;
+# a -jN given to make itself is used as it is), each gate's output kept
+# together (--output-sync) and the programs' logs printed in order.
+WS_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
+ws_par = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(WS_JOBS)) --output-sync=target
 define ws_check
 	@sh tests/ensure-cmocka.sh "$(CC)"
-	@$(MAKE) --no-print-directory all check-header $(TEST_BIN)
-	@$(if $(strip $(1)),$(MAKE) --no-print-directory $(1))
-	@sh tests/run.sh $(TEST_BIN)
+	@$(MAKE) --no-print-directory $(ws_par) all check-header $(TEST_BIN)
+	@$(if $(strip $(1)),$(MAKE) --no-print-directory $(ws_par) $(1))
+	@WS_JOBS=$(WS_JOBS) sh tests/run.sh $(TEST_BIN)
 endef
 
 .PHONY: check-all

@@ -87,14 +87,23 @@ for f in $files; do
         }
     ' "$tmp/$b.code"
 done | LC_ALL=C sort -u > "$tmp/names"
-: > "$tmp/clash"
-while read -r n f; do
-    for o in $files; do
-        ob=$(basename "$o" .c)
-        [ "$ob" = "$f" ] && continue
-        if grep -qw -- "$n" "$tmp/$ob.code"; then echo "  $n of src/$f.c occurs in src/$ob.c" >> "$tmp/clash"; fi
-    done
-done < "$tmp/names"
+# one pass over every file's identifiers (what grep -w would match)
+codes=""
+for f in $files; do codes="$codes $tmp/$(basename "$f" .c).code"; done
+# shellcheck disable=SC2086
+awk '
+    FNR == NR { own[$1] = own[$1] " " $2 " "; next }
+    FNR == 1 { ob = FILENAME; sub(/.*\//, "", ob); sub(/\.code$/, "", ob) }
+    {
+        k = split($0, w, /[^A-Za-z0-9_]+/)
+        for (i = 1; i <= k; i++) {
+            t = w[i]
+            if (t == "" || !(t in own)) continue
+            m = split(own[t], fs, " ")
+            for (j = 1; j <= m; j++)
+                if (fs[j] != ob) print "  " t " of src/" fs[j] ".c occurs in src/" ob ".c"
+        }
+    }' "$tmp/names" $codes | LC_ALL=C sort -u > "$tmp/clash"
 if [ -s "$tmp/clash" ]; then
     echo "amalgamate: FAILED: file-scope names clash in one translation unit (give them the file's prefix):" >&2
     cat "$tmp/clash" >&2
