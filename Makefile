@@ -136,7 +136,7 @@ $(BUILD)/tests/oracle/%.o: tests/oracle/%.c tests/oracle/*.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests $(TEST_CFLAGS) -c $< -o $@
 
-$(BUILD)/tests/%: tests/%.c $(STATIC) $(ORACLE_OBJ) $(wildcard tests/*.h tests/oracle/*.h tests/reference/*.h) include/wheelset.h \
+$(BUILD)/tests/%: tests/%.c $(STATIC) $(ORACLE_OBJ) $(wildcard tests/*.h tests/oracle/*.h tests/reference/*.h tests/reliability/*.h) include/wheelset.h \
                   $(BUILD)/tests/documented_codes.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CPPFLAGS) -Itests -I$(BUILD)/tests $(UNIT_CFLAGS) $< $(ORACLE_OBJ) $(STATIC) -lcmocka -lm $(TEST_LDLIBS) $(LDFLAGS_EXTRA) -o $@
@@ -203,12 +203,21 @@ CHECK_ALL_EXTRA :=
 # together (--output-sync) and the programs' logs printed in order.
 WS_JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 ws_par = $(if $(findstring -j,$(MAKEFLAGS)),,-j$(WS_JOBS)) --output-sync=target
+# Everything is built first (so that no gate's own sub-make builds a test
+# program while this make does); then the test programs run as one more
+# job beside the gates (ws-unit-tests writes their log), printed last.
 define ws_check
 	@sh tests/ensure-cmocka.sh "$(CC)"
+	@rm -f $(BUILD)/tests/unit.log $(BUILD)/tests/unit.rc
 	@$(MAKE) --no-print-directory $(ws_par) all check-header $(TEST_BIN)
-	@$(if $(strip $(1)),$(MAKE) --no-print-directory $(ws_par) $(1))
-	@WS_JOBS=$(WS_JOBS) sh tests/run.sh $(TEST_BIN)
+	@$(MAKE) --no-print-directory $(ws_par) $(1) ws-unit-tests
+	@cat $(BUILD)/tests/unit.log; exit "$$(cat $(BUILD)/tests/unit.rc)"
 endef
+
+.PHONY: ws-unit-tests
+ws-unit-tests: $(TEST_BIN)
+	@WS_JOBS=$(WS_JOBS) sh tests/run.sh $(TEST_BIN) > $(BUILD)/tests/unit.log 2>&1; \
+	    echo $$? > $(BUILD)/tests/unit.rc
 
 .PHONY: check-all
 check:

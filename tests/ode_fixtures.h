@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define PI 3.14159265358979323846
 
@@ -74,7 +75,7 @@ static inline int counter_enter(counter *c, double t, double *d, int *rc)
 /* Wheelset orbit through (0.2, 0), h = 0.5, k = 1.36, l = 0.1, V = 1: its
  * period by wheelset_period (quadrature on the exact first integral,
  * independent of the integrators), 1.9251198324964311 s. */
-static const wheelset_model WS = { 0.5, 1.36, 0.1, 1.0 };
+static const wheelset_model WS = WS_THESIS_MODEL(0.1);
 #define WS_A 0.2
 #define WS_T 1.9251198324964311 /* wheelset_period(&WS, 0.2) */
 

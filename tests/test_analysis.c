@@ -391,15 +391,12 @@ static void test_lorant_klingel(void **state)
 
 static void small_h_residuals(double h, double *rmu, double *rnu)
 {
-    const double R = 0.46, r = 0.3, d = 0.75;
-    wheelset_geometry g;
+    const wheelset_geometry s = standard_geometry();
+    const double R = s.R, r = s.r, d = s.d;
+    wheelset_geometry g = s;
     wheelset_model m;
     wheelset_cubic c;
-    g.R = R;
     g.alpha = atan(h);
-    g.r = r;
-    g.d = d;
-    g.v = 30.0;
     assert_int_equal(wheelset_model_from_geometry(&g, &m), WHEELSET_OK);
     assert_int_equal(wheelset_cubic_coeffs(&m, &c), WHEELSET_OK);
     h = m.h; /* the h the model actually holds */
@@ -409,7 +406,8 @@ static void small_h_residuals(double h, double *rmu, double *rnu)
 
 static void test_errata_small_h(void **state)
 {
-    const double R = 0.46, r = 0.3, d = 0.75;
+    const wheelset_geometry s = standard_geometry();
+    const double R = s.R, r = s.r, d = s.d;
     /* second-order coefficients from tests/derive/cubic_coeffs.out, 2c
      * (sympy series of the closed forms in h) */
     const double c2mu = (2.0 * R * R * r * r - 2.0 * R * d * d * r + d * d * d * d)
@@ -458,7 +456,7 @@ static int untouched(const void *p, size_t n)
 #define N_BAD_MODELS 15
 static void bad_models(wheelset_model bm[N_BAD_MODELS])
 {
-    const wheelset_model ok = { 0.5, 1.36, 0.1, 1.0 };
+    const wheelset_model ok = WS_THESIS_MODEL(0.1);
     int i;
     for (i = 0; i < N_BAD_MODELS; i++)
         bm[i] = ok;
@@ -482,7 +480,7 @@ static void bad_models(wheelset_model bm[N_BAD_MODELS])
 static void test_model_check(void **state)
 {
     wheelset_model bm[N_BAD_MODELS];
-    const wheelset_model ok = { 0.5, 1.36, 0.1, 1.0 };
+    const wheelset_model ok = WS_THESIS_MODEL(0.1);
     wheelset_model edge = { 1e-300, 1e300, 0.0, -5.0 };
     int i;
     (void)state;
@@ -560,7 +558,7 @@ static void test_model_from_geometry_bad(void **state)
 static void test_model_fns_bad(void **state)
 {
     wheelset_model bm[N_BAD_MODELS];
-    const wheelset_model ok = { 0.5, 1.36, 0.1, 1.0 };
+    const wheelset_model ok = WS_THESIS_MODEL(0.1);
     int i;
     (void)state;
     bad_models(bm);

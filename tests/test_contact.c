@@ -49,11 +49,10 @@ static int setup(void **state)
 static void test_model_from_geometry(void **state)
 {
     /* (2.3.27), (2.3.64) computed here directly from the SI geometry */
-    wheelset_geometry g = real_geometry;
+    wheelset_geometry g = standard_geometry(); /* alpha = atan(1/40) */
     wheelset_model m;
     double h, k, l, V;
     (void)state;
-    g.alpha = atan(1.0 / 40.0);
     h = tan(g.alpha);
     k = g.R / (g.d * h);
     l = g.r * h / (g.d * sqrt(1.0 + h * h));

@@ -23,128 +23,13 @@
 #define WS_DOC_WRAP
 #include "doc_codes.h"
 
-enum subject { ON_MODEL, ON_GEOMETRY, ON_CUBIC };
-
-/* A uniform view of a public function: obj is the model, geometry or cubic
- * (may be NULL), a the double arguments, out the output buffer (may be NULL). */
-typedef int (*call_fn)(const void *obj, const double *a, void *out);
-
-typedef struct entry {
-    const char *name;
-    enum subject on;
-    int nargs;        /* double arguments */
-    size_t out_bytes; /* size of the output buffer */
-    int ndoubles;     /* leading doubles of the output that must be finite on OK */
-    int state_fn;     /* 1: a[0], a[1] are (psi, theta) or a[0] is psi: domain rules apply */
-    call_fn call;
-} entry;
-
-#define M(o) ((const wheelset_model *)(o))
-#define G(o) ((const wheelset_geometry *)(o))
-#define C(o) ((const wheelset_cubic *)(o))
-#define D(o) ((double *)(o))
-
-static int c_model_from_geometry(const void *o, const double *a, void *out) { (void)a; return wheelset_model_from_geometry(G(o), (wheelset_model *)out); }
-static int c_contact(const void *o, const double *a, void *out) { return wheelset_contact_solve(M(o), a[0], a[1], (wheelset_contact *)out); }
-static int c_speed(const void *o, const double *a, void *out) { return wheelset_speed_S(M(o), a[0], a[1], D(out)); }
-static int c_field_X(const void *o, const double *a, void *out) { return wheelset_field_X(M(o), a[0], a[1], D(out)); }
-static int c_field_Z(const void *o, const double *a, void *out) { return wheelset_field_Z(M(o), a[0], a[1], D(out)); }
-static int c_field_Y(const void *o, const double *a, void *out)
-{
-    double q[4];
-    q[0] = a[2]; q[1] = a[3]; q[2] = a[0]; q[3] = a[1];
-    return wheelset_field_Y(M(o), q, D(out));
-}
-static int c_jac_X(const void *o, const double *a, void *out) { return wheelset_jacobian_X(M(o), a[0], a[1], D(out)); }
-static int c_jac_Z(const void *o, const double *a, void *out) { return wheelset_jacobian_Z(M(o), a[0], a[1], D(out)); }
-static int c_jac_Y(const void *o, const double *a, void *out)
-{
-    double q[4];
-    q[0] = a[2]; q[1] = a[3]; q[2] = a[0]; q[3] = a[1];
-    return wheelset_jacobian_Y(M(o), q, D(out));
-}
-static int c_omega(const void *o, const double *a, void *out) { (void)a; return wheelset_omega(M(o), D(out)); }
-static int c_klingel(const void *o, const double *a, void *out) { (void)a; return wheelset_omega_klingel(G(o), D(out)); }
-static int c_lorant(const void *o, const double *a, void *out) { (void)a; return wheelset_omega_lorant(G(o), D(out)); }
-static int c_cubic(const void *o, const double *a, void *out) { (void)a; return wheelset_cubic_coeffs(M(o), (wheelset_cubic *)out); }
-static int c_energy(const void *o, const double *a, void *out) { return wheelset_energy(C(o), a[0], a[1], D(out)); }
-static int c_kinetic(const void *o, const double *a, void *out) { return wheelset_kinetic(C(o), a[0], a[1], D(out)); }
-static int c_potential(const void *o, const double *a, void *out) { return wheelset_potential(C(o), a[0], D(out)); }
-static int c_momentum(const void *o, const double *a, void *out) { return wheelset_momentum(C(o), a[0], a[1], D(out)); }
-static int c_hamiltonian(const void *o, const double *a, void *out) { return wheelset_hamiltonian(C(o), a[0], a[1], D(out)); }
-static int c_hamilton_eqs(const void *o, const double *a, void *out) { return wheelset_hamilton_eqs(C(o), a[0], a[1], D(out)); }
-static int c_lagrangian(const void *o, const double *a, void *out) { return wheelset_lagrangian(C(o), a[0], a[1], D(out)); }
-static int c_beta(const void *o, const double *a, void *out) { return wheelset_beta(C(o), a[0], D(out)); }
-static int c_approx_psi(const void *o, const double *a, void *out) { return wheelset_approx_psi(C(o), a[0], a[1], D(out)); }
-static int c_domain(const void *o, const double *a, void *out) { return wheelset_domain(M(o), a[0], a[1], (unsigned *)out); }
-static int c_apex1(const void *o, const double *a, void *out) { return wheelset_apex_curve(M(o), a[0], 1, D(out)); }
-static int c_base1(const void *o, const double *a, void *out) { return wheelset_base_curve(M(o), a[0], 1, D(out)); }
-static int c_apex2(const void *o, const double *a, void *out) { return wheelset_apex_curve(M(o), a[0], -2, D(out)); }
-static int c_base2(const void *o, const double *a, void *out) { return wheelset_base_curve(M(o), a[0], -2, D(out)); }
-static int c_saddles(const void *o, const double *a, void *out)
-{
-    double *ps = D(out);
-    (void)a;
-    return wheelset_saddles(M(o), out ? ps : NULL, out ? (int *)(void *)(ps + 2) : NULL);
-}
-/* The wheelset_rhs wrappers follow the callback convention (+1: retry with
- * a smaller step); the table treats any non-zero return as a refusal. */
-static int c_rhs_X(const void *o, const double *a, void *out) { return wheelset_rhs_X(0.0, a, D(out), (void *)(uintptr_t)o); }
-static int c_rhs_Z(const void *o, const double *a, void *out) { return wheelset_rhs_Z(0.0, a, D(out), (void *)(uintptr_t)o); }
-static int c_rhs_XT(const void *o, const double *a, void *out) { return wheelset_rhs_XT(0.0, a, D(out), (void *)(uintptr_t)o); }
-static int c_rhs_Y(const void *o, const double *a, void *out)
-{
-    double q[4];
-    q[0] = a[2]; q[1] = a[3]; q[2] = a[0]; q[3] = a[1];
-    return wheelset_rhs_Y(0.0, q, D(out), (void *)(uintptr_t)o);
-}
-
-#define RHS_FLAG 2 /* state_fn value for wheelset_rhs wrappers */
-
-static const entry table[] = {
-    { "wheelset_model_from_geometry", ON_GEOMETRY, 0, sizeof(wheelset_model), 4, 0, c_model_from_geometry },
-    { "wheelset_contact_solve", ON_MODEL, 2, sizeof(wheelset_contact), 10, 1, c_contact },
-    { "wheelset_speed_S", ON_MODEL, 2, sizeof(double), 1, 1, c_speed },
-    { "wheelset_field_X", ON_MODEL, 2, 2 * sizeof(double), 2, 1, c_field_X },
-    { "wheelset_field_Z", ON_MODEL, 2, 2 * sizeof(double), 2, 1, c_field_Z },
-    { "wheelset_field_Y", ON_MODEL, 4, 4 * sizeof(double), 4, 1, c_field_Y },
-    { "wheelset_jacobian_X", ON_MODEL, 2, 4 * sizeof(double), 4, 1, c_jac_X },
-    { "wheelset_jacobian_Z", ON_MODEL, 2, 4 * sizeof(double), 4, 1, c_jac_Z },
-    { "wheelset_jacobian_Y", ON_MODEL, 4, 16 * sizeof(double), 16, 1, c_jac_Y },
-    { "wheelset_rhs_X", ON_MODEL, 2, 2 * sizeof(double), 2, RHS_FLAG, c_rhs_X },
-    { "wheelset_rhs_Z", ON_MODEL, 2, 2 * sizeof(double), 2, RHS_FLAG, c_rhs_Z },
-    { "wheelset_rhs_XT", ON_MODEL, 3, 3 * sizeof(double), 3, RHS_FLAG, c_rhs_XT },
-    { "wheelset_rhs_Y", ON_MODEL, 4, 4 * sizeof(double), 4, RHS_FLAG, c_rhs_Y },
-    { "wheelset_omega", ON_MODEL, 0, sizeof(double), 1, 0, c_omega },
-    { "wheelset_omega_klingel", ON_GEOMETRY, 0, sizeof(double), 1, 0, c_klingel },
-    { "wheelset_omega_lorant", ON_GEOMETRY, 0, sizeof(double), 1, 0, c_lorant },
-    { "wheelset_cubic_coeffs", ON_MODEL, 0, sizeof(wheelset_cubic), 9, 0, c_cubic },
-    { "wheelset_energy", ON_CUBIC, 2, sizeof(double), 1, 0, c_energy },
-    { "wheelset_kinetic", ON_CUBIC, 2, sizeof(double), 1, 0, c_kinetic },
-    { "wheelset_potential", ON_CUBIC, 1, sizeof(double), 1, 0, c_potential },
-    { "wheelset_momentum", ON_CUBIC, 2, sizeof(double), 1, 0, c_momentum },
-    { "wheelset_hamiltonian", ON_CUBIC, 2, sizeof(double), 1, 0, c_hamiltonian },
-    { "wheelset_hamilton_eqs", ON_CUBIC, 2, 2 * sizeof(double), 2, 0, c_hamilton_eqs },
-    { "wheelset_lagrangian", ON_CUBIC, 2, sizeof(double), 1, 0, c_lagrangian },
-    { "wheelset_beta", ON_CUBIC, 1, sizeof(double), 1, 0, c_beta },
-    { "wheelset_approx_psi", ON_CUBIC, 2, sizeof(double), 1, 0, c_approx_psi },
-    { "wheelset_domain", ON_MODEL, 2, sizeof(unsigned), 0, 1, c_domain },
-    { "wheelset_apex_curve(+1)", ON_MODEL, 1, sizeof(double), 1, 1, c_apex1 },
-    { "wheelset_base_curve(+1)", ON_MODEL, 1, sizeof(double), 1, 1, c_base1 },
-    { "wheelset_apex_curve(-2)", ON_MODEL, 1, sizeof(double), 1, 1, c_apex2 },
-    { "wheelset_base_curve(-2)", ON_MODEL, 1, sizeof(double), 1, 1, c_base2 },
-    { "wheelset_saddles", ON_MODEL, 0, 2 * sizeof(double) + sizeof(int), 0, 0, c_saddles },
-};
-#define NTABLE (sizeof table / sizeof table[0])
+/* The table of every core function behind one signature, shared with the
+ * reliability tests: tests/calls_table.h. */
+#include "calls_table.h"
+#include "wheelset_fixtures.h"
 
 /* Valid objects and arguments: every entry succeeds on them. */
-static const wheelset_model good_model = { 0.5, 1.36, 0.1, 1.0 };
-static wheelset_geometry good_geometry(void)
-{
-    wheelset_geometry g;
-    g.R = 0.46; g.alpha = atan(1.0 / 40.0); g.r = 0.3; g.d = 0.75; g.v = 30.0;
-    return g;
-}
+static const wheelset_model good_model = WS_THESIS_MODEL(0.1);
 static wheelset_cubic good_cubic(void)
 {
     wheelset_cubic c;
@@ -159,7 +44,7 @@ static unsigned char sentinel[OUT_MAX];
 
 /* Calls e with obj/args; returns the code; *untouched says whether the
  * output buffer still holds the sentinel. */
-static int run(const entry *e, const void *obj, const double *args, int null_out,
+static int run(const wc_row *e, const void *obj, const double *args, int null_out,
                unsigned char *buf, int *untouched)
 {
     int rc;
@@ -169,18 +54,12 @@ static int run(const entry *e, const void *obj, const double *args, int null_out
     return rc;
 }
 
-static const void *object_for(const entry *e, const wheelset_model *m, const wheelset_geometry *g,
-                              const wheelset_cubic *c)
-{
-    return e->on == ON_MODEL ? (const void *)m : e->on == ON_GEOMETRY ? (const void *)g : (const void *)c;
-}
-
-static void expect_refused(const entry *e, const void *obj, const double *args, int null_out,
+static void expect_refused(const wc_row *e, const void *obj, const double *args, int null_out,
                            const char *why)
 {
     unsigned char buf[OUT_MAX];
     int untouched, rc = run(e, obj, args, null_out, buf, &untouched);
-    if (rc == 0 || (e->state_fn != RHS_FLAG && rc > 0) || !untouched) {
+    if (rc == 0 || (e->state_fn != WC_RHS && rc > 0) || !untouched) {
         print_error("%s with %s: rc = %d (%s), output %s\n", e->name, why, rc,
                     wheelset_strerror(rc), untouched ? "untouched" : "WRITTEN");
         fail();
@@ -189,16 +68,16 @@ static void expect_refused(const entry *e, const void *obj, const double *args, 
 
 static void test_valid_inputs_succeed(void **state)
 {
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     wheelset_cubic c = good_cubic();
     size_t i;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
+    for (i = 0; i < WC_NCORE; i++) {
         unsigned char buf[OUT_MAX];
-        int untouched, rc = run(&table[i], object_for(&table[i], &good_model, &g, &c), good_args,
+        int untouched, rc = run(&wc_core[i], wc_object(&wc_core[i], &good_model, &g, &c), good_args,
                                 0, buf, &untouched);
         if (rc != WHEELSET_OK || untouched) {
-            print_error("%s on valid input: rc = %d\n", table[i].name, rc);
+            print_error("%s on valid input: rc = %d\n", wc_core[i].name, rc);
             fail();
         }
     }
@@ -206,13 +85,13 @@ static void test_valid_inputs_succeed(void **state)
 
 static void test_null_pointers(void **state)
 {
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     wheelset_cubic c = good_cubic();
     size_t i;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        expect_refused(&table[i], NULL, good_args, 0, "NULL object");
-        expect_refused(&table[i], object_for(&table[i], &good_model, &g, &c), good_args, 1,
+    for (i = 0; i < WC_NCORE; i++) {
+        expect_refused(&wc_core[i], NULL, good_args, 0, "NULL object");
+        expect_refused(&wc_core[i], wc_object(&wc_core[i], &good_model, &g, &c), good_args, 1,
                        "NULL output");
     }
     /* the remaining pointer arguments */
@@ -244,19 +123,19 @@ static const double nonfinite[3] = { NAN, INFINITY, -INFINITY };
 
 static void test_nonfinite_arguments(void **state)
 {
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     wheelset_cubic c = good_cubic();
     size_t i;
     int j, v;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        const void *obj = object_for(&table[i], &good_model, &g, &c);
-        for (j = 0; j < table[i].nargs; j++)
+    for (i = 0; i < WC_NCORE; i++) {
+        const void *obj = wc_object(&wc_core[i], &good_model, &g, &c);
+        for (j = 0; j < wc_core[i].nargs; j++)
             for (v = 0; v < 3; v++) {
                 double a[4];
                 memcpy(a, good_args, sizeof a);
                 a[j] = nonfinite[v];
-                expect_refused(&table[i], obj, a, 0, "a non-finite argument");
+                expect_refused(&wc_core[i], obj, a, 0, "a non-finite argument");
             }
     }
 }
@@ -266,9 +145,9 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
     size_t i;
     int f, v;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        const entry *e = &table[i];
-        if (e->on == ON_MODEL) {
+    for (i = 0; i < WC_NCORE; i++) {
+        const wc_row *e = &wc_core[i];
+        if (e->on == WC_ON_MODEL) {
             static const wheelset_model bad[] = {
                 { 0.0, 1.36, 0.1, 1.0 },  /* h = 0 */
                 { -0.5, 1.36, 0.1, 1.0 }, /* h < 0 */
@@ -289,11 +168,11 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
                     assert_int_equal(wheelset_model_check(&m), WHEELSET_EINVAL);
                     expect_refused(e, &m, good_args, 0, "a non-finite model field");
                 }
-        } else if (e->on == ON_GEOMETRY) {
+        } else if (e->on == WC_ON_GEOMETRY) {
             wheelset_geometry bad[6];
             size_t b;
             for (b = 0; b < 6; b++)
-                bad[b] = good_geometry();
+                bad[b] = standard_geometry();
             bad[0].R = 0.0;
             bad[1].alpha = 0.0;
             bad[2].alpha = 1.5707963267948966;
@@ -304,7 +183,7 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
                 expect_refused(e, &bad[b], good_args, 0, "a non-physical geometry");
             for (f = 0; f < 5; f++)
                 for (v = 0; v < 3; v++) {
-                    wheelset_geometry g = good_geometry();
+                    wheelset_geometry g = standard_geometry();
                     ((double *)&g)[f] = nonfinite[v];
                     expect_refused(e, &g, good_args, 0, "a non-finite geometry field");
                 }
@@ -327,8 +206,8 @@ static void test_out_of_domain_angles(void **state)
                                       1.1071487177940906, -1.1071487177940906, 1.2, -1.3 };
     size_t i, b;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        const entry *e = &table[i];
+    for (i = 0; i < WC_NCORE; i++) {
+        const wc_row *e = &wc_core[i];
         if (!e->state_fn)
             continue;
         for (b = 0; b < sizeof bad_psi / sizeof bad_psi[0]; b++) {
@@ -338,7 +217,7 @@ static void test_out_of_domain_angles(void **state)
             memcpy(a, good_args, sizeof a);
             a[0] = bad_psi[b];
             rc = run(e, &good_model, a, 0, buf, &untouched);
-            if (e->call == c_domain && fabs(bad_psi[b]) < 1.5707963267948966) {
+            if (e->call == wc_domain && fabs(bad_psi[b]) < 1.5707963267948966) {
                 /* documented: classified with flags = 0, not refused */
                 unsigned fl;
                 memcpy(&fl, buf, sizeof fl);
@@ -346,7 +225,7 @@ static void test_out_of_domain_angles(void **state)
                 assert_int_equal(fl, 0u);
                 continue;
             }
-            if (e->state_fn == RHS_FLAG) {
+            if (e->state_fn == WC_RHS) {
                 if (rc <= 0 || !untouched) { /* +1: leave the domain, retry smaller */
                     print_error("%s at psi = %.17g: rc = %d\n", e->name, bad_psi[b], rc);
                     fail();
@@ -367,12 +246,12 @@ static void test_never_ok_with_nonfinite_output(void **state)
                                       4.9406564584124654e-324, 1e-300, 1e300, 1e154, -1e154,
                                       1.5707963267948963, 1.1071487177940904, 0.1, -0.7, 3.5 };
     const size_t nh = sizeof hostile / sizeof hostile[0];
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     wheelset_cubic c = good_cubic();
     size_t i, p, q, r, calls = 0, oks = 0;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        const entry *e = &table[i];
+    for (i = 0; i < WC_NCORE; i++) {
+        const wc_row *e = &wc_core[i];
         for (p = 0; p < nh; p++)
             for (q = 0; q < nh; q++)
                 for (r = 0; r < 4; r++) {
@@ -390,7 +269,7 @@ static void test_never_ok_with_nonfinite_output(void **state)
                     if (r == 1) { m.V = hostile[p]; gg.v = hostile[p]; cc.omega2 = hostile[p]; }
                     if (r == 2) { m.h = hostile[q]; gg.R = hostile[q]; cc.mu = hostile[q]; }
                     if (r == 3) { m.k = hostile[p]; m.l = hostile[q] * 1e-3; gg.d = hostile[q]; cc.nu = hostile[p]; }
-                    rc = run(e, object_for(e, &m, &gg, &cc), a, 0, buf, &untouched);
+                    rc = run(e, wc_object(e, &m, &gg, &cc), a, 0, buf, &untouched);
                     calls++;
                     if (rc == WHEELSET_OK) {
                         oks++;

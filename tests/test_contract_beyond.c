@@ -29,60 +29,17 @@
 #define WS_DOC_WRAP
 #include "doc_codes.h"
 
-enum subject { ON_MODEL, ON_GEOMETRY };
+/* The table of these functions behind one signature, shared with the
+ * reliability tests: wc_beyond of tests/calls_table.h. */
+#include "calls_table.h"
+#include "wheelset_fixtures.h"
 
-typedef int (*call_fn)(const void *obj, const double *a, double *out);
-
-typedef struct entry {
-    const char *name;
-    enum subject on;
-    int nargs;
-    int state_fn; /* a[0], a[1] = (psi, theta): the domain rules apply */
-    int amp_fn;   /* a[0] = A: |A| > A_max gives EDOMAIN */
-    unsigned errors; /* documented codes, bit -code */
-    call_fn call;
-} entry;
-
-#define M(o) ((const wheelset_model *)(o))
-#define G(o) ((const wheelset_geometry *)(o))
-#define BIT(code) (1u << (unsigned)(-(code)))
-#define E_STATE (BIT(WHEELSET_EINVAL) | BIT(WHEELSET_EDOMAIN))
-#define E_PERIOD (BIT(WHEELSET_EINVAL) | BIT(WHEELSET_EDOMAIN) | BIT(WHEELSET_ENOCONV))
-
-static int c_invariant(const void *o, const double *a, double *out) { return wheelset_invariant(M(o), a[0], a[1], out); }
-static int c_period(const void *o, const double *a, double *out) { return wheelset_period(M(o), a[0], out); }
-static int c_wavelength(const void *o, const double *a, double *out) { return wheelset_wavelength(G(o), a[0], out); }
-/* the sensitivities: out[0] = T or lambda, out[1..] the partials */
-static int c_period_sens(const void *o, const double *a, double *out) { return wheelset_period_sens(M(o), a[0], out, out ? out + 1 : NULL); }
-static int c_wavelength_sens(const void *o, const double *a, double *out) { return wheelset_wavelength_sens(G(o), a[0], out, out ? out + 1 : NULL); }
-static int c_max_amplitude(const void *o, const double *a, double *out) { (void)a; return wheelset_max_amplitude(M(o), out); }
-static int c_eq_conicity(const void *o, const double *a, double *out) { (void)a; return wheelset_equivalent_conicity(G(o), out); }
-static int c_kin_conicity(const void *o, const double *a, double *out) { return wheelset_kinematic_conicity(G(o), a[0], out); }
-
-static const entry table[] = {
-    { "wheelset_invariant", ON_MODEL, 2, 1, 0, E_STATE, c_invariant },
-    { "wheelset_period", ON_MODEL, 1, 0, 1, E_PERIOD, c_period },
-    { "wheelset_wavelength", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_wavelength },
-    { "wheelset_period_sens", ON_MODEL, 1, 0, 1, E_PERIOD, c_period_sens },
-    { "wheelset_wavelength_sens", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_wavelength_sens },
-    { "wheelset_max_amplitude", ON_MODEL, 0, 0, 0, E_STATE, c_max_amplitude },
-    { "wheelset_equivalent_conicity", ON_GEOMETRY, 0, 0, 0, E_STATE, c_eq_conicity },
-    { "wheelset_kinematic_conicity", ON_GEOMETRY, 1, 0, 1, E_PERIOD, c_kin_conicity },
-};
-#define NTABLE (sizeof table / sizeof table[0])
-
-static const wheelset_model good_model = { 0.5, 1.36, 0.1, 1.0 };
-static wheelset_geometry good_geometry(void)
-{
-    wheelset_geometry g;
-    g.R = 0.46; g.alpha = atan(1.0 / 40.0); g.r = 0.3; g.d = 0.75; g.v = 30.0;
-    return g;
-}
+static const wheelset_model good_model = WS_THESIS_MODEL(0.1);
 static const double good_args[2] = { 0.1, 0.02 };
 
 #define SENT 0xA5
 
-static int run(const entry *e, const void *obj, const double *a, int null_out, int *untouched)
+static int run(const wc_row *e, const void *obj, const double *a, int null_out, int *untouched)
 {
     double out[7]; /* the _sens functions write 6 or 7 */
     int rc;
@@ -106,7 +63,7 @@ static int run(const entry *e, const void *obj, const double *a, int null_out, i
     return rc;
 }
 
-static void expect(const entry *e, const void *obj, const double *a, int null_out, int want,
+static void expect(const wc_row *e, const void *obj, const double *a, int null_out, int want,
                    const char *why)
 {
     int untouched, rc = run(e, obj, a, null_out, &untouched);
@@ -117,20 +74,16 @@ static void expect(const entry *e, const void *obj, const double *a, int null_ou
     }
 }
 
-static const void *object(const entry *e, const wheelset_model *m, const wheelset_geometry *g)
-{
-    return e->on == ON_MODEL ? (const void *)m : (const void *)g;
-}
-
 static void test_valid_inputs_succeed(void **state)
 {
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     size_t i;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        int untouched, rc = run(&table[i], object(&table[i], &good_model, &g), good_args, 0, &untouched);
+    for (i = 0; i < WC_NBEYOND; i++) {
+        int untouched, rc = run(&wc_beyond[i], wc_object(&wc_beyond[i], &good_model, &g, NULL),
+                                good_args, 0, &untouched);
         if (rc != WHEELSET_OK || untouched) {
-            print_error("%s on valid input: rc = %d\n", table[i].name, rc);
+            print_error("%s on valid input: rc = %d\n", wc_beyond[i].name, rc);
             fail();
         }
     }
@@ -138,12 +91,13 @@ static void test_valid_inputs_succeed(void **state)
 
 static void test_null_pointers(void **state)
 {
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     size_t i;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        expect(&table[i], NULL, good_args, 0, WHEELSET_EINVAL, "NULL object");
-        expect(&table[i], object(&table[i], &good_model, &g), good_args, 1, WHEELSET_EINVAL, "NULL output");
+    for (i = 0; i < WC_NBEYOND; i++) {
+        expect(&wc_beyond[i], NULL, good_args, 0, WHEELSET_EINVAL, "NULL object");
+        expect(&wc_beyond[i], wc_object(&wc_beyond[i], &good_model, &g, NULL), good_args, 1,
+               WHEELSET_EINVAL, "NULL output");
     }
 }
 
@@ -151,18 +105,18 @@ static const double nonfinite[3] = { NAN, INFINITY, -INFINITY };
 
 static void test_nonfinite_arguments(void **state)
 {
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     size_t i;
     int j, v;
     (void)state;
-    for (i = 0; i < NTABLE; i++)
-        for (j = 0; j < table[i].nargs; j++)
+    for (i = 0; i < WC_NBEYOND; i++)
+        for (j = 0; j < wc_beyond[i].nargs; j++)
             for (v = 0; v < 3; v++) {
                 double a[2];
                 memcpy(a, good_args, sizeof a);
                 a[j] = nonfinite[v];
-                expect(&table[i], object(&table[i], &good_model, &g), a, 0, WHEELSET_EINVAL,
-                       "a non-finite argument");
+                expect(&wc_beyond[i], wc_object(&wc_beyond[i], &good_model, &g, NULL), a, 0,
+                       WHEELSET_EINVAL, "a non-finite argument");
             }
 }
 
@@ -175,9 +129,9 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
     size_t i, b;
     int f, v;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        const entry *e = &table[i];
-        if (e->on == ON_MODEL) {
+    for (i = 0; i < WC_NBEYOND; i++) {
+        const wc_row *e = &wc_beyond[i];
+        if (e->on == WC_ON_MODEL) {
             for (b = 0; b < sizeof bad_m / sizeof bad_m[0]; b++)
                 expect(e, &bad_m[b], good_args, 0, WHEELSET_EINVAL, "a non-physical model");
             for (f = 0; f < 4; f++)
@@ -189,7 +143,7 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
         } else {
             wheelset_geometry bad[7];
             for (b = 0; b < 7; b++)
-                bad[b] = good_geometry();
+                bad[b] = standard_geometry();
             bad[0].R = 0.0;
             bad[1].alpha = 0.0;
             bad[2].alpha = 1.5707963267948966;
@@ -201,7 +155,7 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
                 expect(e, &bad[b], good_args, 0, WHEELSET_EINVAL, "a non-physical geometry");
             for (f = 0; f < 5; f++)
                 for (v = 0; v < 3; v++) {
-                    wheelset_geometry g = good_geometry();
+                    wheelset_geometry g = standard_geometry();
                     ((double *)&g)[f] = nonfinite[v];
                     expect(e, &g, good_args, 0, WHEELSET_EINVAL, "a non-finite geometry field");
                 }
@@ -213,7 +167,7 @@ static void test_out_of_domain(void **state)
 {
     static const double bad_psi[] = { 1.5707963267948966, -1.5707963267948966, 2.0, -3.0, 100.0,
                                       1.1071487177940906, -1.1071487177940906, 1.2, -1.3, 1e300 };
-    wheelset_geometry g = good_geometry();
+    wheelset_geometry g = standard_geometry();
     wheelset_model mg, still = good_model;
     double amax, amax_g;
     size_t i, b;
@@ -223,8 +177,8 @@ static void test_out_of_domain(void **state)
     assert_int_equal(wheelset_max_amplitude(&good_model, &amax), WHEELSET_OK);
     assert_int_equal(wheelset_max_amplitude(&mg, &amax_g), WHEELSET_OK);
     assert_true(amax > 0.0 && amax < 1.5707963267948966 && amax_g > 0.0);
-    for (i = 0; i < NTABLE; i++) {
-        const entry *e = &table[i];
+    for (i = 0; i < WC_NBEYOND; i++) {
+        const wc_row *e = &wc_beyond[i];
         if (e->state_fn)
             for (b = 0; b < sizeof bad_psi / sizeof bad_psi[0]; b++) {
                 double a[2];
@@ -233,7 +187,7 @@ static void test_out_of_domain(void **state)
                 expect(e, &good_model, a, 0, WHEELSET_EDOMAIN, "psi outside the domain");
             }
         if (e->amp_fn) {
-            const double am = e->on == ON_MODEL ? amax : amax_g;
+            const double am = e->on == WC_ON_MODEL ? amax : amax_g;
             const double over[] = { nextafter(am, HUGE_VAL), -nextafter(am, HUGE_VAL), 1.01 * am,
                                     2.0, -1.5707963267948966, 1e300, -DBL_MAX };
             size_t k;
@@ -241,21 +195,21 @@ static void test_out_of_domain(void **state)
                 double a[2];
                 a[0] = over[k];
                 a[1] = 0.0;
-                expect(e, object(e, &good_model, &g), a, 0, WHEELSET_EDOMAIN, "|A| > A_max");
+                expect(e, wc_object(e, &good_model, &g, NULL), a, 0, WHEELSET_EDOMAIN, "|A| > A_max");
             }
             /* documented: the functions succeed at A_max */
             {
                 double a[2] = { 0.0, 0.0 };
                 int untouched, rc;
                 a[0] = am;
-                rc = run(e, object(e, &good_model, &g), a, 0, &untouched);
+                rc = run(e, wc_object(e, &good_model, &g, NULL), a, 0, &untouched);
                 if (rc != WHEELSET_OK) {
                     print_error("%s at A = A_max = %.17g: rc = %d (%s)\n", e->name, am, rc,
                                 wheelset_strerror(rc));
                     fail();
                 }
                 a[0] = -am;
-                rc = run(e, object(e, &good_model, &g), a, 0, &untouched);
+                rc = run(e, wc_object(e, &good_model, &g, NULL), a, 0, &untouched);
                 assert_int_equal(rc, WHEELSET_OK);
             }
         }
@@ -263,7 +217,7 @@ static void test_out_of_domain(void **state)
     /* V = 0: no motion, no period; the wavelength does not depend on v */
     {
         double T = 7.0, lambda;
-        wheelset_geometry g0 = good_geometry();
+        wheelset_geometry g0 = standard_geometry();
         assert_int_equal(wheelset_period(&still, 0.1, &T), WHEELSET_EDOMAIN);
         assert_true(T == 7.0);
         g0.v = 0.0;
@@ -284,15 +238,15 @@ static void test_hostile_grid(void **state)
     const size_t stride = getenv("WHEELSET_TEST_UNDER_VALGRIND") ? 3 : 1;
     size_t i, p, q, r, calls = 0, oks = 0;
     (void)state;
-    for (i = 0; i < NTABLE; i++) {
-        const entry *e = &table[i];
+    for (i = 0; i < WC_NBEYOND; i++) {
+        const wc_row *e = &wc_beyond[i];
         for (p = 0; p < nh; p += stride)
             for (q = 0; q < nh; q += stride)
                 for (r = 0; r < 6; r++) {
                     double a[2];
                     int untouched, rc;
                     wheelset_model m = good_model;
-                    wheelset_geometry g = good_geometry();
+                    wheelset_geometry g = standard_geometry();
                     /* with a hostile object field, a few arguments suffice */
                     if (r > 0 && p != 0 && p != 2 && p != 6 && p != 13)
                         continue;
@@ -303,11 +257,11 @@ static void test_hostile_grid(void **state)
                     if (r == 3) { m.k = hostile[q]; g.alpha = hostile[q]; }
                     if (r == 4) { m.l = hostile[q] * 1e-3; g.r = hostile[q]; }
                     if (r == 5) { m.k = hostile[p]; m.l = hostile[q] * 1e-3; g.d = hostile[q]; }
-                    rc = run(e, object(e, &m, &g), a, 0, &untouched);
+                    rc = run(e, wc_object(e, &m, &g, NULL), a, 0, &untouched);
                     calls++;
                     if (rc == WHEELSET_OK) {
                         oks++;
-                    } else if (rc > 0 || !(e->errors & BIT(rc)) || !untouched) {
+                    } else if (rc > 0 || !(e->errors & WC_BIT(rc)) || !untouched) {
                         print_error("%s (A or psi %g, %g, case %zu): rc = %d (%s), output %s\n",
                                     e->name, a[0], a[1], r, rc, wheelset_strerror(rc),
                                     untouched ? "untouched" : "WRITTEN");

@@ -26,11 +26,12 @@
 #define WS_DOC_WRAP
 #define WS_DOC_METHOD_TABLE
 #include "doc_codes.h"
+#include "wheelset_fixtures.h"
 
 #define SENT 0xA5
 #define SUB 4.9406564584124654e-324
 
-static const wheelset_model thesis = { 0.5, 1.36, 0.1, 1.0 };
+static const wheelset_model thesis = WS_THESIS_MODEL(0.1);
 #define UM ((void *)(uintptr_t)&thesis)
 
 static int all_sentinel(const void *p, size_t n)

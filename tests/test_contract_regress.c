@@ -29,6 +29,7 @@
 #define WS_DOC_FAIL() fail()
 #define WS_DOC_WRAP
 #include "doc_codes.h"
+#include "wheelset_fixtures.h"
 
 /* ids of the findings not fixed yet ("" when none) */
 static const char *const OPEN[] = { "" };
@@ -74,7 +75,7 @@ static void test_F1_saddle_inside_the_chart(void **state)
  * getting WHEELSET_EINVAL.  Found by tests/test_fpe.c's survey. */
 static void test_F2_infinity_raises_no_invalid(void **state)
 {
-    wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    wheelset_model m = WS_THESIS_MODEL(0.1);
     wheelset_cubic c;
     double out[4], y[2] = { HUGE_VAL, 0.0 }, work[128], t = 0.0;
     unsigned fl;
@@ -139,7 +140,7 @@ static void test_F3_no_errno(void **state)
  * non-finite h_max as WHEELSET_EINVAL (either the code or the header). */
 static void test_F4_h_max_inf(void **state)
 {
-    static const wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    static const wheelset_model m = WS_THESIS_MODEL(0.1);
     wheelset_rk45_opts o;
     double t = 0.0, y[2] = { 0.2, 0.0 }, work[128];
     (void)state;
@@ -186,7 +187,7 @@ typedef struct stepper {
 
 static void test_F5_damaged_state(void **state)
 {
-    static const wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    static const wheelset_model m = WS_THESIS_MODEL(0.1);
     static const double bad[] = { -7.0, NAN, 1e300, -1e300, HUGE_VAL, 0.0, 4.9406564584124654e-324 };
     const double y0[2] = { 0.2, 0.0 };
     stepper st2[2];
@@ -240,7 +241,7 @@ static void test_F5_damaged_state(void **state)
  * buffer). */
 static void test_F6_failed_init_invalidates(void **state)
 {
-    static const wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    static const wheelset_model m = WS_THESIS_MODEL(0.1);
     const double y0[2] = { 0.2, 0.0 };
     wheelset_rk45_opts o;
     double s[128], t;
@@ -272,7 +273,7 @@ static void test_F6_failed_init_invalidates(void **state)
  * first for psi outside the chart. */
 static void test_F9_null_output_before_domain(void **state)
 {
-    const wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    const wheelset_model m = WS_THESIS_MODEL(0.1);
     const double psis[] = { 2.0, 1.5, 0.3 }; /* outside the chart, beyond tangency, inside */
     size_t i;
     (void)state;

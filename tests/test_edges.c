@@ -28,6 +28,7 @@
 
 #include "assert_close.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 typedef struct edge_case {
     double h, k, l, A, T;
@@ -250,7 +251,7 @@ static void test_apex_curve_is_separatrix_for_l0(void **state)
         }
     }
     {
-        wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+        wheelset_model m = WS_THESIS_MODEL(0.1);
         double I0 = NAN, I1 = NAN, th0 = NAN, th1 = NAN;
         assert_int_equal(wheelset_apex_curve(&m, 0.0, 1, &th0), WHEELSET_OK);
         assert_int_equal(wheelset_apex_curve(&m, 0.8, 1, &th1), WHEELSET_OK);

@@ -77,8 +77,8 @@ static void uninstall(void)
     sigaction(SIGFPE, &old_action, NULL);
 }
 
-/* Runs call on in with traps on; returns 0, or the si_code of the trap. */
-static int trapped_call(const rel_call *call, const rel_input *in, int *rc)
+/* Runs call k on in with traps on; returns 0, or the si_code of the trap. */
+static int trapped_call(size_t k, const rel_input *in, int *rc)
 {
     double out[REL_OUT];
     memset(out, 0, sizeof out);
@@ -87,7 +87,7 @@ static int trapped_call(const rel_call *call, const rel_input *in, int *rc)
         feclearexcept(FE_ALL_EXCEPT);
         if (feenableexcept(TRAPS) == -1)
             return -2;
-        *rc = call->fn(in, out);
+        *rc = rel_call_run(k, in, out);
         fedisableexcept(FE_ALL_EXCEPT);
         return 0;
     }
@@ -132,7 +132,7 @@ static void test_valid_vectors_do_not_trap(void **state)
     install();
     for (i = 0; i < n; i++)
         for (k = 0; k < REL_NCALLS; k++) {
-            int rc = -99, t = trapped_call(&rel_calls[k], &in[i], &rc);
+            int rc = -99, t = trapped_call(k, &in[i], &rc);
             calls++;
             if (t == -2) {
                 uninstall();
@@ -140,10 +140,10 @@ static void test_valid_vectors_do_not_trap(void **state)
             }
             if (t != 0) {
                 print_error("%s on valid vector %d (psi %.17g, theta %.17g, A %.17g): trapped on %s\n",
-                            rel_calls[k].name, i, in[i].psi, in[i].theta, in[i].A, trap_name(t));
+                            rel_call_name(k), i, in[i].psi, in[i].theta, in[i].A, trap_name(t));
                 bad++;
             } else if (rc != WHEELSET_OK) {
-                print_error("%s on valid vector %d: rc = %d (%s)\n", rel_calls[k].name, i, rc,
+                print_error("%s on valid vector %d: rc = %d (%s)\n", rel_call_name(k), i, rc,
                             wheelset_strerror(rc));
                 bad++;
             }
@@ -168,10 +168,10 @@ static void test_valid_vectors_raise_no_flags_no_errno(void **state)
             int raised;
             feclearexcept(FE_ALL_EXCEPT);
             errno = 0;
-            (void)rel_calls[k].fn(&in[i], out);
+            (void)rel_call_run(k, &in[i], out);
             raised = fetestexcept(TRAPS);
             if (raised || errno != 0) {
-                print_error("%s on valid vector %d: flags%s%s%s, errno %d\n", rel_calls[k].name, i,
+                print_error("%s on valid vector %d: flags%s%s%s, errno %d\n", rel_call_name(k), i,
                             (raised & FE_INVALID) ? " invalid" : "",
                             (raised & FE_DIVBYZERO) ? " divide-by-zero" : "",
                             (raised & FE_OVERFLOW) ? " overflow" : "", errno);
@@ -184,7 +184,7 @@ static void test_valid_vectors_raise_no_flags_no_errno(void **state)
 
 /* Informational: hostile values in every double of the input (fields
  * numbered as doubles of rel_input: m 0-3, g 4-8, c 9-17 (omega2 15, mu 16,
- * nu 17), psi 18, theta 19, psidot 20, A 21, t 22). */
+ * nu 17), psi 18, theta 19, q0 20, q1 21, psidot 22, A 23). */
 static void test_hostile_survey(void **state)
 {
     static const double hostile[] = { NAN, INFINITY, -INFINITY, 0.0, -0.0, DBL_MAX, -DBL_MAX,
@@ -211,7 +211,7 @@ static void test_hostile_survey(void **state)
                 int rc = 0, t;
                 ((double *)(void *)&in)[f] = hostile[h];
                 errno = 0;
-                t = trapped_call(&rel_calls[k], &in, &rc);
+                t = trapped_call(k, &in, &rc);
                 calls++;
                 if (errno != 0) {
                     errnos++;
@@ -231,7 +231,7 @@ static void test_hostile_survey(void **state)
         if (counts[0] + counts[1] + counts[2] + errnos > 0)
             print_message("hostile survey: %-40s %4d calls: %d invalid, %d divide-by-zero, "
                           "%d overflow traps, %d set errno%s%s\n",
-                          rel_calls[k].name, calls, counts[0], counts[1], counts[2], errnos, example,
+                          rel_call_name(k), calls, counts[0], counts[1], counts[2], errnos, example,
                           eexample);
     }
     uninstall();

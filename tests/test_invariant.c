@@ -20,8 +20,8 @@
 
 #define PI 3.14159265358979323846
 
-static const wheelset_model thesis1 = { 0.5, 1.36, 0.1, 1.0 };
-static const wheelset_model thesis2 = { 0.5, 1.36, 0.2, 1.0 };
+static const wheelset_model thesis1 = WS_THESIS_MODEL(0.1);
+static const wheelset_model thesis2 = WS_THESIS_MODEL(0.2);
 
 static double inv(const wheelset_model *m, double psi, double theta)
 {

@@ -36,6 +36,7 @@
 
 #include "reference/jacobian_ref.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define RTOL 1e-13
 
@@ -293,7 +294,7 @@ static void codes_as_fields(void **state)
     }
     assert_true(nsing > 0); /* the D = 0 state was reached */
     {
-        const wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+        const wheelset_model m = WS_THESIS_MODEL(0.1);
         double J[16], q[4] = { 0.0, 0.0, 0.01, 0.0 };
         assert_int_equal(wheelset_jacobian_X(&m, 0.01, 0.0, NULL), WHEELSET_EINVAL);
         assert_int_equal(wheelset_jacobian_Z(&m, 0.01, 0.0, NULL), WHEELSET_EINVAL);

@@ -24,8 +24,8 @@
 
 #define PI 3.14159265358979323846
 
-static const wheelset_model thesis1 = { 0.5, 1.36, 0.1, 1.0 };
-static const wheelset_model thesis2 = { 0.5, 1.36, 0.2, 1.0 };
+static const wheelset_model thesis1 = WS_THESIS_MODEL(0.1);
+static const wheelset_model thesis2 = WS_THESIS_MODEL(0.2);
 
 /* A geometry whose model has the given h, k, l (d = 1 m, v = 1 m/s). */
 static wheelset_geometry geometry_of(double h, double k, double l)
@@ -510,7 +510,7 @@ static void test_hostile_and_fp_flags(void **state)
     const double As[] = { 0.0, -0.0, (DBL_MIN * DBL_EPSILON), 1e-300, 1e-20, 1e-19, 0.3, 1.0,
                           1.5707963267948966, 3.0, 1e10, DBL_MAX, -DBL_MAX };
     const wheelset_model ms[] = {
-        { 0.5, 1.36, 0.1, 1.0 },      { 0.5, 1.36, 0.2, 1.0 },
+        WS_THESIS_MODEL(0.1),         WS_THESIS_MODEL(0.2),
         { 1e-8, 1e8, 0.5, 1.0 },      { 1e3, 1.0, 1e-6, 1.0 },
         { 0.5, 1e300, 0.1, 1.0 },     { 0.5, 1.0, 1e-300, 1.0 },
         { 0.5, 1.36, 0.1, DBL_MAX },  { 0.5, 1.36, 0.1, (DBL_MIN * DBL_EPSILON) },

@@ -36,6 +36,7 @@
 #include "reference/period_ref.h"
 #include "reference/period_sens_ref.h"
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define PI 3.14159265358979323846
 #define NELEM(a) (sizeof(a) / sizeof((a)[0]))
@@ -385,7 +386,7 @@ static void test_same_domain(void **state)
 
 static void test_errors(void **state)
 {
-    wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    wheelset_model m = WS_THESIS_MODEL(0.1);
     wheelset_geometry g = { 0.46, 0.025, 0.3, 0.75, 30.0 };
     double T = -7.0, dT[5] = { -7.0, -7.0, -7.0, -7.0, -7.0 }, lam = -7.0, dl[6], Am = 0.0;
     int i;

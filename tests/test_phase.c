@@ -109,7 +109,7 @@ static double J21_hand(const wheelset_model *m, double psi)
 
 static void test_saddles_thesis(void **state)
 {
-    const wheelset_model m = mk(0.5, 1.36, 0.1, 1.0);
+    const wheelset_model m = thesis_model(0.1);
     double psi[2], z[2], J[2][2], maxJ = 0.0;
     int count, i;
     (void)state;
@@ -297,7 +297,7 @@ static void test_restriction_curves(void **state)
     double maxres = 0.0;
     int i, n_ok = 0, n_band = 0;
     (void)state;
-    ms[0] = mk(0.5, 1.36, 0.1, 1.0);
+    ms[0] = thesis_model(0.1);
     ms[1] = standard_model();
     ms[2] = mk(0.2, 3.0, 0.3, 2.5);
     ms[3] = mk(0.5, 1.36, 0.2, -1.0);
@@ -316,7 +316,7 @@ static void test_restriction_branch_sides(void **state)
     /* branch +1 (theta > 0, so Sigma = -sin theta/(h W) < 0): the right
      * contact reaches the apex (chi_r = -k) and the left one the base
      * circle (chi_l = 0); branch -1 the mirror image. */
-    const wheelset_model m = mk(0.5, 1.36, 0.1, 1.0);
+    const wheelset_model m = thesis_model(0.1);
     double th, chi_l, chi_r;
     (void)state;
     assert_int_equal(wheelset_apex_curve(&m, 0.2, 1, &th), WHEELSET_OK);
@@ -337,7 +337,7 @@ static void test_restriction_branch_sides(void **state)
 
 static void test_restriction_errors(void **state)
 {
-    const wheelset_model m = mk(0.5, 1.36, 0.1, 1.0);
+    const wheelset_model m = thesis_model(0.1);
     static const int badb[5] = { 0, 3, -3, 100, -2147483647 };
     const curve_fn fs[2] = { wheelset_apex_curve, wheelset_base_curve };
     int i, j;
@@ -367,7 +367,7 @@ static void test_domain_grid(void **state)
     wheelset_model ms[6];
     int i, a, b, n = 0, n_phys = 0, n_tan0 = 0;
     (void)state;
-    ms[0] = mk(0.5, 1.36, 0.1, 1.0);
+    ms[0] = thesis_model(0.1);
     ms[1] = standard_model();
     ms[2] = mk(0.2, 3.0, 0.3, 2.5);
     ms[3] = mk(0.2, 0.8, 0.3, 1.0);
@@ -434,7 +434,7 @@ static void test_domain_grid(void **state)
 
 static void test_domain_tangent_and_edomain(void **state)
 {
-    const wheelset_model m = mk(0.5, 1.36, 0.1, 1.0);
+    const wheelset_model m = thesis_model(0.1);
     static const double bad_psi[6] = { HALF_PI, -HALF_PI, 1.5707963267948968, 2.0, -3.0, 10.0 };
     unsigned f;
     int i;
@@ -488,7 +488,7 @@ static void test_real_wheelset_band(void **state)
 #define N_BAD_MODELS 10
 static void bad_models(wheelset_model bm[N_BAD_MODELS])
 {
-    const wheelset_model ok = { 0.5, 1.36, 0.1, 1.0 };
+    const wheelset_model ok = WS_THESIS_MODEL(0.1);
     int i;
     for (i = 0; i < N_BAD_MODELS; i++)
         bm[i] = ok;
@@ -506,7 +506,7 @@ static void bad_models(wheelset_model bm[N_BAD_MODELS])
 
 static void test_bad_input(void **state)
 {
-    const wheelset_model ok = { 0.5, 1.36, 0.1, 1.0 };
+    const wheelset_model ok = WS_THESIS_MODEL(0.1);
     const double nonfinite[3] = { NAN, INFINITY, -INFINITY };
     wheelset_model bm[N_BAD_MODELS];
     unsigned f;

@@ -31,11 +31,12 @@
 #include <string.h>
 
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 #define HDR 20 /* header doubles: work_len(n) = 20 + nvec n (wheelset.h) */
 #define SENT 7.0
 
-static const wheelset_model thesis = { 0.5, 1.36, 0.1, 1.0 };
+static const wheelset_model thesis = WS_THESIS_MODEL(0.1);
 #define UM ((void *)(uintptr_t)&thesis)
 
 typedef struct method {

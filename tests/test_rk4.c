@@ -15,6 +15,7 @@
 #include "wheelset.h"
 
 #include "ode_fixtures.h"
+#include "wheelset_fixtures.h"
 
 /* A counting RHS (counter kinds 0: y' = -y, 1: oscillator y0' = y1,
  * y1' = -y0, 2: y' = 4 t^3), recording the range of times it was called at. */
@@ -208,7 +209,7 @@ static void test_canaries(void **state)
  * and the error drops by ~16 on halving dt (ratio in [14, 18]). */
 static void test_wheelset_orbit(void **state)
 {
-    const wheelset_model m = { 0.5, 1.36, 0.1, 1.0 };
+    const wheelset_model m = WS_THESIS_MODEL(0.1);
     const double T = 1.9251198324964311;
     double work[8], err[2];
     int j;

@@ -28,9 +28,10 @@
 #define WS_DOC_FAIL() fail()
 #define WS_DOC_WRAP
 #include "doc_codes.h"
+#include "wheelset_fixtures.h"
 
 static const wheelset_model models[] = {
-    { 0.5, 1.36, 0.1, 1.0 },      /* the thesis' set */
+    WS_THESIS_MODEL(0.1),         /* the thesis' set */
     { 0.05, 10.0, 0.0, 2.5 },     /* flat cones, r = 0 */
     { 1.2, 1.05, 0.2, -0.7 },     /* steep, running backwards */
     { 0.3, 0.9 + 1e-9, 0.1, 1.0 }, /* k - 1 + l = 1e-9 */

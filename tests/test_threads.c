@@ -41,10 +41,10 @@ typedef struct worker {
     char first[200];
 } worker;
 
-static void run_one(const rel_call *c, const rel_input *in, result *r)
+static void run_one(size_t k, const rel_input *in, result *r)
 {
     memset(r->out, 0x5A, sizeof r->out);
-    r->rc = c->fn(in, r->out);
+    r->rc = rel_call_run(k, in, r->out);
 }
 
 static void *worker_main(void *arg)
@@ -60,14 +60,14 @@ static void *worker_main(void *arg)
             for (k = 0; k < REL_NCALLS; k++) {
                 size_t kk = (k + (size_t)w->id * 7u) % REL_NCALLS;
                 result r;
-                run_one(&rel_calls[kk], &inputs[i], &r);
+                run_one(kk, &inputs[i], &r);
                 w->calls++;
                 if (r.rc != reference[i][kk].rc
                     || memcmp(r.out, reference[i][kk].out, sizeof r.out) != 0) {
                     if (w->mismatches++ == 0)
                         snprintf(w->first, sizeof w->first,
                                  "thread %d: %s on vector %d: rc %d, single-threaded rc %d%s",
-                                 w->id, rel_calls[kk].name, i, r.rc, reference[i][kk].rc,
+                                 w->id, rel_call_name(kk), i, r.rc, reference[i][kk].rc,
                                  r.rc == reference[i][kk].rc ? " (output bits differ)" : "");
                 }
             }
@@ -89,7 +89,7 @@ static void test_concurrent_equals_sequential(void **state)
     assert_true(ninputs > 0);
     for (i = 0; i < ninputs; i++)
         for (k = 0; k < REL_NCALLS; k++) {
-            run_one(&rel_calls[k], &inputs[i], &reference[i][k]);
+            run_one(k, &inputs[i], &reference[i][k]);
             if (reference[i][k].rc == WHEELSET_OK)
                 oks++;
         }

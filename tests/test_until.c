@@ -34,6 +34,7 @@
 #include "doc_codes.h"
 
 #include "assert_close.h"
+#include "wheelset_fixtures.h"
 
 #define PI 3.14159265358979323846
 #define SENT 0xA5
@@ -482,7 +483,7 @@ static int g_psi_w(double t, const double *y, double *g, void *user)
 static void test_wheelset_half_periods(void **state)
 {
     static const struct { wheelset_model m; double A; } cases[] = {
-        { { 0.5, 1.36, 0.1, 1.0 }, 0.2 },
+        { WS_THESIS_MODEL(0.1), 0.2 },
         { { 0.025, 24.5, 0.01, 1.0 }, 0.01 },
         { { 0.5, 1.36, 0.1, -2.0 }, 0.05 },
     };

@@ -5,7 +5,10 @@
  *                        d = 0.75 m, v = 30 m/s (the demo's wheelset);
  *   standard_model()     its model, by wheelset_model_from_geometry;
  *   thesis_model(l)      the thesis' parameter sets of Figs. 3.6-3.9:
- *                        h = 0.5, k = 1.36, V = 1, l = 0.1 or 0.2. */
+ *                        h = 0.5, k = 1.36, V = 1, l = 0.1 or 0.2;
+ *   WS_THESIS_MODEL(l)   the same as an initializer, for static const
+ *                        objects ({ h, k, l, V } in the order of
+ *                        wheelset_model). */
 #ifndef WHEELSET_TEST_FIXTURES_H
 #define WHEELSET_TEST_FIXTURES_H
 
@@ -32,13 +35,11 @@ static inline wheelset_model standard_model(void)
     return m;
 }
 
+#define WS_THESIS_MODEL(l) { 0.5, 1.36, (l), 1.0 }
+
 static inline wheelset_model thesis_model(double l)
 {
-    wheelset_model m;
-    m.h = 0.5;
-    m.k = 1.36;
-    m.l = l;
-    m.V = 1.0;
+    wheelset_model m = WS_THESIS_MODEL(l);
     return m;
 }
 

@@ -3,8 +3,8 @@
  * is its own program, and the Makefile links every oracle .c into each).
  *
  *   pset, sets[NSETS]       four models with the box of states to check;
- *   real_geometry           the real wheelset's SI geometry (alpha set by
- *                           init_sets_with to conicity 1:40);
+ *   (the thesis sets and the real wheelset come from wheelset_fixtures.h:
+ *   thesis_model, standard_geometry; include after <cmocka.h>)
  *   init_sets_with(f)       fills sets[]; f is called to fill sets[2].m when
  *                           wheelset_model_from_geometry fails for it;
  *   make_states             the grid of states of a set.
@@ -15,6 +15,7 @@
 #include <math.h>
 
 #include "wheelset.h"
+#include "wheelset_fixtures.h"
 
 /* ------------------------------------------------------------ parameter sets */
 
@@ -26,9 +27,6 @@ typedef struct pset {
     double psi_max, theta_max; /* the grid of states: inside the physical region */
 } pset;
 
-/* the real wheelset: R = 0.46 m, conicity 1:40, r = 0.3 m, d = 0.75 m, 30 m/s */
-static const wheelset_geometry real_geometry = {0.46, 0.0, 0.3, 0.75, 30.0};
-
 static pset sets[NSETS];
 
 /* what to put into the real wheelset's model g -> m when
@@ -37,22 +35,15 @@ typedef void (*pset_geometry_fallback)(const wheelset_geometry *g, wheelset_mode
 
 static inline void init_sets_with(pset_geometry_fallback on_failure)
 {
-    wheelset_geometry g = real_geometry;
-    g.alpha = atan(1.0 / 40.0); /* conicity 1:40 */
+    wheelset_geometry g = standard_geometry(); /* conicity 1:40 */
 
     sets[0].name = "figure set (0.5, 1.36, 0.1, 1)";
-    sets[0].m.h = 0.5;
-    sets[0].m.k = 1.36;
-    sets[0].m.l = 0.1;
-    sets[0].m.V = 1.0;
+    sets[0].m = thesis_model(0.1);
     sets[0].psi_max = 0.4;
     sets[0].theta_max = 0.15;
 
     sets[1].name = "(0.5, 1.36, 0.2, 1)";
-    sets[1].m.h = 0.5;
-    sets[1].m.k = 1.36;
-    sets[1].m.l = 0.2;
-    sets[1].m.V = 1.0;
+    sets[1].m = thesis_model(0.2);
     sets[1].psi_max = 0.4;
     sets[1].theta_max = 0.15;
 

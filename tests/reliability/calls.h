@@ -1,18 +1,25 @@
 /* calls.h - every public function of wheelset.h behind one signature, and
  * the valid input vectors, for tests/test_threads.c and tests/test_fpe.c.
  *
- * rel_calls[i].fn(in, out) calls one public function (or one use of the
- * integrators) on the input in and writes everything it produced as doubles
- * to out[0 .. REL_OUT) (the caller fills out with a pattern first, so that
+ * Call k (0 <= k < REL_NCALLS) is rel_call_run(k, in, out), named
+ * rel_call_name(k): first the rows of tests/calls_table.h (wc_core and
+ * wc_beyond, the contract tests' table: one wrapper per function), given
+ * the object and arguments of the input in (rel_row_args), then the rows
+ * of rel_extra below: the integrators (including the stepping interface,
+ * dense output and events), wheelset_model_check, wheelset_strerror and
+ * wheelset_version.  A call writes everything it produced to
+ * out[0 .. REL_OUT) (the caller fills out with a pattern first, so that
  * untouched doubles compare equal too); it returns the library's code.
  *
  * Inputs (rel_inputs_init): the contract test's valid states for the thesis
  * model (h, k, l, V) = (0.5, 1.36, 0.1, 1), a few physical states of the real
  * wheelset (R = 0.46 m, alpha = atan(1/40), r = 0.3 m, d = 0.75 m,
- * v = 30 m/s), and states at fractions of each model's largest amplitude,
- * all inside the physical region; the oscillator constants are the model's
- * wheelset_cubic_coeffs and the contract test's (2, -1.5, -3).
- * Everything here is reentrant: no static mutable data. */
+ * v = 30 m/s; tests/wheelset_fixtures.h), and states at fractions of each
+ * model's largest amplitude, all inside the physical region; the oscillator
+ * constants are the model's wheelset_cubic_coeffs and the contract test's
+ * (2, -1.5, -3).
+ * Everything here is reentrant: no static mutable data.  Include after
+ * <cmocka.h> (for the fixtures). */
 #ifndef WHEELSET_TEST_REL_CALLS_H
 #define WHEELSET_TEST_REL_CALLS_H
 
@@ -22,6 +29,8 @@
 #include <string.h>
 
 #include "wheelset.h"
+#include "calls_table.h"
+#include "wheelset_fixtures.h"
 
 #define REL_OUT 64
 
@@ -30,8 +39,9 @@ typedef struct rel_input {
     wheelset_geometry g;
     wheelset_cubic c;
     double psi, theta; /* a state in the physical region */
-    double psidot;     /* for the oscillator */
-    double A, t;       /* an amplitude below the largest one, a time */
+    double q0, q1;     /* the other two components of a state of Y */
+    double psidot;     /* for the oscillator (and the time of wheelset_approx_psi) */
+    double A;          /* an amplitude below the largest one */
 } rel_input;
 
 typedef int (*rel_fn)(const rel_input *in, double *out);
@@ -41,99 +51,9 @@ typedef struct rel_call {
     rel_fn fn;
 } rel_call;
 
-static inline double rel_u2d(unsigned u) { return (double)u; }
 static inline double rel_z2d(size_t z) { return (double)z; }
 
-static int rel_from_geometry(const rel_input *in, double *o) { return wheelset_model_from_geometry(&in->g, (wheelset_model *)(void *)o); }
 static int rel_model_check(const rel_input *in, double *o) { (void)o; return wheelset_model_check(&in->m); }
-static int rel_contact(const rel_input *in, double *o)
-{
-    wheelset_contact c;
-    int rc = wheelset_contact_solve(&in->m, in->psi, in->theta, &c);
-    if (rc == WHEELSET_OK) {
-        memcpy(o, &c, 10 * sizeof(double));
-        o[10] = rel_u2d(c.flags);
-    }
-    return rc;
-}
-static int rel_speed(const rel_input *in, double *o) { return wheelset_speed_S(&in->m, in->psi, in->theta, o); }
-static int rel_X(const rel_input *in, double *o) { return wheelset_field_X(&in->m, in->psi, in->theta, o); }
-static int rel_Z(const rel_input *in, double *o) { return wheelset_field_Z(&in->m, in->psi, in->theta, o); }
-static int rel_Y(const rel_input *in, double *o)
-{
-    double q[4];
-    q[0] = 0.3; q[1] = 0.7; q[2] = in->psi; q[3] = in->theta;
-    return wheelset_field_Y(&in->m, q, o);
-}
-static int rel_jac_X(const rel_input *in, double *o) { return wheelset_jacobian_X(&in->m, in->psi, in->theta, o); }
-static int rel_jac_Z(const rel_input *in, double *o) { return wheelset_jacobian_Z(&in->m, in->psi, in->theta, o); }
-static int rel_jac_Y(const rel_input *in, double *o)
-{
-    double q[4];
-    q[0] = 0.3; q[1] = 0.7; q[2] = in->psi; q[3] = in->theta;
-    return wheelset_jacobian_Y(&in->m, q, o);
-}
-static int rel_rhs_X(const rel_input *in, double *o)
-{
-    double y[2];
-    y[0] = in->psi; y[1] = in->theta;
-    return wheelset_rhs_X(in->t, y, o, (void *)(uintptr_t)&in->m);
-}
-static int rel_rhs_Z(const rel_input *in, double *o)
-{
-    double y[2];
-    y[0] = in->psi; y[1] = in->theta;
-    return wheelset_rhs_Z(in->t, y, o, (void *)(uintptr_t)&in->m);
-}
-static int rel_rhs_Y(const rel_input *in, double *o)
-{
-    double y[4];
-    y[0] = -0.5; y[1] = 2.0; y[2] = in->psi; y[3] = in->theta;
-    return wheelset_rhs_Y(in->t, y, o, (void *)(uintptr_t)&in->m);
-}
-static int rel_rhs_XT(const rel_input *in, double *o)
-{
-    double y[3];
-    y[0] = in->psi; y[1] = in->theta; y[2] = in->t;
-    return wheelset_rhs_XT(in->t, y, o, (void *)(uintptr_t)&in->m);
-}
-static int rel_omega(const rel_input *in, double *o) { return wheelset_omega(&in->m, o); }
-static int rel_klingel(const rel_input *in, double *o) { return wheelset_omega_klingel(&in->g, o); }
-static int rel_lorant(const rel_input *in, double *o) { return wheelset_omega_lorant(&in->g, o); }
-static int rel_cubic(const rel_input *in, double *o) { return wheelset_cubic_coeffs(&in->m, (wheelset_cubic *)(void *)o); }
-static int rel_energy(const rel_input *in, double *o) { return wheelset_energy(&in->c, in->A, in->psidot, o); }
-static int rel_kinetic(const rel_input *in, double *o) { return wheelset_kinetic(&in->c, in->A, in->psidot, o); }
-static int rel_potential(const rel_input *in, double *o) { return wheelset_potential(&in->c, in->A, o); }
-static int rel_momentum(const rel_input *in, double *o) { return wheelset_momentum(&in->c, in->A, in->psidot, o); }
-static int rel_hamiltonian(const rel_input *in, double *o) { return wheelset_hamiltonian(&in->c, in->A, in->psidot, o); }
-static int rel_hamilton_eqs(const rel_input *in, double *o) { return wheelset_hamilton_eqs(&in->c, in->A, in->psidot, o); }
-static int rel_lagrangian(const rel_input *in, double *o) { return wheelset_lagrangian(&in->c, in->A, in->psidot, o); }
-static int rel_beta(const rel_input *in, double *o) { return wheelset_beta(&in->c, in->A, o); }
-static int rel_approx_psi(const rel_input *in, double *o) { return wheelset_approx_psi(&in->c, in->A, in->t, o); }
-static int rel_domain(const rel_input *in, double *o)
-{
-    unsigned f;
-    int rc = wheelset_domain(&in->m, in->psi, in->theta, &f);
-    if (rc == WHEELSET_OK)
-        o[0] = rel_u2d(f);
-    return rc;
-}
-static int rel_curves(const rel_input *in, double *o)
-{
-    static const int br[4] = { 1, -1, 2, -2 };
-    int i, rc = WHEELSET_OK;
-    for (i = 0; i < 4 && rc == WHEELSET_OK; i++)
-        rc = wheelset_apex_curve(&in->m, in->psi, br[i], o + i);
-    for (i = 0; i < 4 && rc == WHEELSET_OK; i++)
-        rc = wheelset_base_curve(&in->m, in->psi, br[i], o + 4 + i);
-    return rc;
-}
-static int rel_saddles(const rel_input *in, double *o)
-{
-    int n = -1, rc = wheelset_saddles(&in->m, o, &n);
-    o[2] = (double)n;
-    return rc;
-}
 static int rel_status(const rel_input *in, double *o)
 {
     int code;
@@ -293,46 +213,9 @@ static int rel_stepping(const rel_input *in, double *o, const rel_stepper *M)
 }
 static int rel_rk45_stepping(const rel_input *in, double *o) { return rel_stepping(in, o, &rel_rk45_stepper); }
 static int rel_dop853_stepping(const rel_input *in, double *o) { return rel_stepping(in, o, &rel_dop853_stepper); }
-static int rel_invariant(const rel_input *in, double *o) { return wheelset_invariant(&in->m, in->psi, in->theta, o); }
-static int rel_period(const rel_input *in, double *o) { return wheelset_period(&in->m, in->A, o); }
-static int rel_wavelength(const rel_input *in, double *o) { return wheelset_wavelength(&in->g, in->A, o); }
-static int rel_period_sens(const rel_input *in, double *o) { return wheelset_period_sens(&in->m, in->A, o, o + 1); }
-static int rel_wavelength_sens(const rel_input *in, double *o) { return wheelset_wavelength_sens(&in->g, in->A, o, o + 1); }
-static int rel_max_amplitude(const rel_input *in, double *o) { return wheelset_max_amplitude(&in->m, o); }
-static int rel_eq_conicity(const rel_input *in, double *o) { return wheelset_equivalent_conicity(&in->g, o); }
-static int rel_kin_conicity(const rel_input *in, double *o) { return wheelset_kinematic_conicity(&in->g, in->A, o); }
-
-static const rel_call rel_calls[] = {
-    { "wheelset_model_from_geometry", rel_from_geometry },
+/* the calls that are not rows of tests/calls_table.h */
+static const rel_call rel_extra[] = {
     { "wheelset_model_check", rel_model_check },
-    { "wheelset_contact_solve", rel_contact },
-    { "wheelset_speed_S", rel_speed },
-    { "wheelset_field_X", rel_X },
-    { "wheelset_field_Z", rel_Z },
-    { "wheelset_field_Y", rel_Y },
-    { "wheelset_jacobian_X", rel_jac_X },
-    { "wheelset_jacobian_Z", rel_jac_Z },
-    { "wheelset_jacobian_Y", rel_jac_Y },
-    { "wheelset_rhs_X", rel_rhs_X },
-    { "wheelset_rhs_Z", rel_rhs_Z },
-    { "wheelset_rhs_Y", rel_rhs_Y },
-    { "wheelset_rhs_XT", rel_rhs_XT },
-    { "wheelset_omega", rel_omega },
-    { "wheelset_omega_klingel", rel_klingel },
-    { "wheelset_omega_lorant", rel_lorant },
-    { "wheelset_cubic_coeffs", rel_cubic },
-    { "wheelset_energy", rel_energy },
-    { "wheelset_kinetic", rel_kinetic },
-    { "wheelset_potential", rel_potential },
-    { "wheelset_momentum", rel_momentum },
-    { "wheelset_hamiltonian", rel_hamiltonian },
-    { "wheelset_hamilton_eqs", rel_hamilton_eqs },
-    { "wheelset_lagrangian", rel_lagrangian },
-    { "wheelset_beta", rel_beta },
-    { "wheelset_approx_psi", rel_approx_psi },
-    { "wheelset_domain", rel_domain },
-    { "wheelset_apex_curve/base_curve", rel_curves },
-    { "wheelset_saddles", rel_saddles },
     { "wheelset_strerror/version", rel_status },
     { "wheelset_rk4_step", rel_rk4_step },
     { "wheelset_rk4", rel_rk4 },
@@ -342,23 +225,56 @@ static const rel_call rel_calls[] = {
     { "wheelset_dop853_init/step/dense/event/get/interval", rel_dop853_stepping },
     { "wheelset_rk45_until", rel_rk45_until },
     { "wheelset_dop853_until", rel_dop853_until },
-    { "wheelset_invariant", rel_invariant },
-    { "wheelset_period", rel_period },
-    { "wheelset_wavelength", rel_wavelength },
-    { "wheelset_period_sens", rel_period_sens },
-    { "wheelset_wavelength_sens", rel_wavelength_sens },
-    { "wheelset_max_amplitude", rel_max_amplitude },
-    { "wheelset_equivalent_conicity", rel_eq_conicity },
-    { "wheelset_kinematic_conicity", rel_kin_conicity },
 };
-#define REL_NCALLS (sizeof rel_calls / sizeof rel_calls[0])
+#define REL_NEXTRA (sizeof rel_extra / sizeof rel_extra[0])
+#define REL_NCALLS (WC_NCORE + WC_NBEYOND + REL_NEXTRA)
+
+/* row k of wc_core followed by wc_beyond; NULL past them */
+static inline const wc_row *rel_row(size_t k)
+{
+    return k < WC_NCORE ? &wc_core[k] : k < WC_NCORE + WC_NBEYOND ? &wc_beyond[k - WC_NCORE] : NULL;
+}
+
+/* the arguments a row of tests/calls_table.h takes from an input */
+static inline void rel_row_args(const wc_row *e, const rel_input *in, double a[4])
+{
+    a[2] = in->q0;
+    a[3] = in->q1;
+    if (e->on == WC_ON_CUBIC) {
+        a[0] = in->A;
+        a[1] = in->psidot;
+    } else if (e->amp_fn) {
+        a[0] = in->A;
+        a[1] = 0.0;
+    } else {
+        a[0] = in->psi;
+        a[1] = in->theta;
+    }
+}
+
+static inline const char *rel_call_name(size_t k)
+{
+    const wc_row *e = rel_row(k);
+    return e ? e->name : k < REL_NCALLS ? rel_extra[k - WC_NCORE - WC_NBEYOND].name : "?";
+}
+
+static inline int rel_call_run(size_t k, const rel_input *in, double *out)
+{
+    const wc_row *e = rel_row(k);
+    if (e) {
+        double a[4];
+        rel_row_args(e, in, a);
+        return e->call(wc_object(e, &in->m, &in->g, &in->c), a, out);
+    }
+    return k < REL_NCALLS ? rel_extra[k - WC_NCORE - WC_NBEYOND].fn(in, out) : -100;
+}
 
 #define REL_MAX_INPUTS 16
 
 /* Fills in[] with the valid vectors; returns how many (0 on a setup failure). */
 static int rel_inputs_init(rel_input *in)
 {
-    static const wheelset_model thesis = { 0.5, 1.36, 0.1, 1.0 };
+    static const wheelset_model thesis = WS_THESIS_MODEL(0.1);
     /* (psi, theta) of the contract test, then fractions of A_max with theta
      * a fraction of the base-circle curve's band at that psi */
     static const double frac[5][2] = { { 0.1, 0.2 }, { 0.5, -0.5 }, { -0.3, 0.9 }, { 0.9, 0.0 },
@@ -366,10 +282,10 @@ static int rel_inputs_init(rel_input *in)
     wheelset_geometry real, thesis_g;
     wheelset_model mreal;
     int n = 0, which, j;
-    real.R = 0.46; real.alpha = atan(1.0 / 40.0); real.r = 0.3; real.d = 0.75; real.v = 30.0;
+    real = standard_geometry();
     /* a geometry whose model is the thesis set up to rounding (d = 1, v = 2 V) */
-    thesis_g.d = 1.0; thesis_g.alpha = atan(0.5); thesis_g.R = 1.36 * 0.5;
-    thesis_g.r = 0.1 * sqrt(1.25) / 0.5; thesis_g.v = 2.0;
+    thesis_g.d = 1.0; thesis_g.alpha = atan(0.5); thesis_g.R = thesis.k * thesis.h;
+    thesis_g.r = thesis.l * sqrt(1.25) / thesis.h; thesis_g.v = 2.0;
     if (wheelset_model_from_geometry(&real, &mreal) != WHEELSET_OK)
         return 0;
     for (which = 0; which < 2; which++) {
@@ -384,7 +300,8 @@ static int rel_inputs_init(rel_input *in)
             memset(p, 0, sizeof *p);
             p->m = *m; p->g = thesis_g;
             p->c.omega2 = 2.0; p->c.mu = -1.5; p->c.nu = -3.0;
-            p->psi = 0.1; p->theta = 0.02; p->psidot = 0.02; p->A = 0.1; p->t = 0.3;
+            p->psi = 0.1; p->theta = 0.02; p->q0 = 0.3; p->q1 = 0.7;
+            p->psidot = 0.02; p->A = 0.1;
         }
         for (j = 0; j < 5; j++) {
             rel_input *p = &in[n++];
@@ -399,7 +316,7 @@ static int rel_inputs_init(rel_input *in)
             p->theta = frac[j][1] * fabs(band);
             p->A = fabs(frac[j][0]) * amax;
             p->psidot = 0.5 * p->A * sqrt(c.omega2);
-            p->t = 0.1 + 0.7 * (double)j;
+            p->q0 = -0.5; p->q1 = 2.0;
         }
     }
     return n;
