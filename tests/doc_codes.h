@@ -131,10 +131,13 @@ static inline int ws_doc_checked(int idx, int rc)
 #endif
 
 
-/* The adaptive methods' one API shape, and the table of both methods
- * through the checked wrappers above (every code a method returns is
- * checked against its list): one table for the contract tests and the fuzz
- * harness.  Define WS_DOC_METHOD_TABLE before the include to get it. */
+/* The adaptive methods' one API shape, and the table of both methods:
+ * under WS_DOC_WRAP through the checked wrappers above (every code a method
+ * returns is checked against its list), else the library's own functions
+ * (tests/reliability/calls.h for test_threads, which must not share the
+ * violation counter): one table for the contract, adaptive, thread and FPE
+ * tests and the fuzz harness.  Define WS_DOC_METHOD_TABLE before the
+ * include to get it. */
 #ifdef WS_DOC_METHOD_TABLE
 typedef struct ws_doc_method {
     const char *name;
@@ -154,16 +157,19 @@ typedef struct ws_doc_method {
     int (*interval)(const double *state, double *t_start, double *t_end);
 } ws_doc_method;
 
+#ifdef WS_DOC_WRAP
 WS_DOC_CHECKED_METHOD(rk45)
 WS_DOC_CHECKED_METHOD(dop853)
-static const ws_doc_method ws_doc_methods[2] = {
-    { "wheelset_rk45", wheelset_rk45_work_len, ws_doc_chk_rk45, ws_doc_chk_rk45_init,
-      ws_doc_chk_rk45_step, ws_doc_chk_rk45_get, ws_doc_chk_rk45_dense, ws_doc_chk_rk45_event,
-      ws_doc_chk_rk45_until, ws_doc_chk_rk45_interval },
-    { "wheelset_dop853", wheelset_dop853_work_len, ws_doc_chk_dop853, ws_doc_chk_dop853_init,
-      ws_doc_chk_dop853_step, ws_doc_chk_dop853_get, ws_doc_chk_dop853_dense,
-      ws_doc_chk_dop853_event, ws_doc_chk_dop853_until, ws_doc_chk_dop853_interval },
-};
+#define WS_DOC_METHOD_FN(x) ws_doc_chk_##x
+#else
+#define WS_DOC_METHOD_FN(x) wheelset_##x
+#endif
+#define WS_DOC_METHOD_ROW(P)                                                                    \
+    { "wheelset_" #P, wheelset_##P##_work_len, WS_DOC_METHOD_FN(P), WS_DOC_METHOD_FN(P##_init), \
+      WS_DOC_METHOD_FN(P##_step), WS_DOC_METHOD_FN(P##_get), WS_DOC_METHOD_FN(P##_dense),       \
+      WS_DOC_METHOD_FN(P##_event), WS_DOC_METHOD_FN(P##_until), WS_DOC_METHOD_FN(P##_interval) }
+static const ws_doc_method ws_doc_methods[2] = { WS_DOC_METHOD_ROW(rk45), WS_DOC_METHOD_ROW(dop853) };
+#define WS_DOC_HAVE_METHOD_TABLE 1
 #endif
 
 #endif

@@ -30,6 +30,7 @@
  * documents for that function (tests/doc_codes.h) */
 #define WS_DOC_FAIL() fail()
 #define WS_DOC_WRAP
+#define WS_DOC_METHOD_TABLE
 #include "doc_codes.h"
 #include "reliability/calls.h"
 

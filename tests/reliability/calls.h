@@ -29,6 +29,13 @@
 #include <string.h>
 
 #include "wheelset.h"
+/* the adaptive methods' table (checked when the includer defined
+ * WS_DOC_WRAP before including doc_codes.h, as test_fpe does) */
+#define WS_DOC_METHOD_TABLE
+#include "doc_codes.h"
+#ifndef WS_DOC_HAVE_METHOD_TABLE
+#error "define WS_DOC_METHOD_TABLE before the first include of doc_codes.h"
+#endif
 #include "calls_table.h"
 #include "wheelset_fixtures.h"
 
@@ -149,25 +156,7 @@ static int rel_rk45_until(const rel_input *in, double *o) { return rel_until(in,
 static int rel_dop853_until(const rel_input *in, double *o) { return rel_until(in, o, wheelset_dop853_until, wheelset_dop853_work_len(2)); }
 /* init, 40 steps with dense output at the midpoint and events psi = 0, get,
  * the last step's interval */
-typedef struct rel_stepper {
-    size_t (*work_len)(size_t);
-    int (*init)(wheelset_rhs, void *, size_t, double, const double *, double,
-                const wheelset_rk45_opts *, double *, size_t);
-    int (*step)(wheelset_rhs, void *, double *, double *, double *);
-    int (*get)(const double *, double *, double *, wheelset_rk45_stats *);
-    int (*dense)(const double *, double, double *);
-    int (*event)(double *, wheelset_event, void *, int, double, int *, double *, double *);
-    int (*interval)(const double *, double *, double *);
-} rel_stepper;
-static const rel_stepper rel_rk45_stepper = { wheelset_rk45_work_len, wheelset_rk45_init,
-                                              wheelset_rk45_step, wheelset_rk45_get,
-                                              wheelset_rk45_dense, wheelset_rk45_event,
-                                              wheelset_rk45_interval };
-static const rel_stepper rel_dop853_stepper = { wheelset_dop853_work_len, wheelset_dop853_init,
-                                                wheelset_dop853_step, wheelset_dop853_get,
-                                                wheelset_dop853_dense, wheelset_dop853_event,
-                                                wheelset_dop853_interval };
-static int rel_stepping(const rel_input *in, double *o, const rel_stepper *M)
+static int rel_stepping(const rel_input *in, double *o, const ws_doc_method *M)
 {
     double y[2], state[128], t;
     wheelset_rk45_opts op;
@@ -211,8 +200,8 @@ static int rel_stepping(const rel_input *in, double *o, const rel_stepper *M)
         rc = M->interval(state, &o[9], &o[28]);
     return rc;
 }
-static int rel_rk45_stepping(const rel_input *in, double *o) { return rel_stepping(in, o, &rel_rk45_stepper); }
-static int rel_dop853_stepping(const rel_input *in, double *o) { return rel_stepping(in, o, &rel_dop853_stepper); }
+static int rel_rk45_stepping(const rel_input *in, double *o) { return rel_stepping(in, o, &ws_doc_methods[0]); }
+static int rel_dop853_stepping(const rel_input *in, double *o) { return rel_stepping(in, o, &ws_doc_methods[1]); }
 /* the calls that are not rows of tests/calls_table.h */
 static const rel_call rel_extra[] = {
     { "wheelset_model_check", rel_model_check },
