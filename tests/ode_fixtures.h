@@ -1,12 +1,14 @@
-/* ode_fixtures.h - test-only ODE fixtures shared by test_rk4.c, test_rk45.c
- * and test_dop853.c (header only: every test file is its own program).
+/* ode_fixtures.h - test-only ODE fixtures shared by test_rk4.c, test_rk45.c,
+ * test_dop853.c and test_adaptive.c (header only: every test file is its
+ * own program).
  *
  *   counter, counter_init, counter_enter   a counting right-hand side's
  *       bookkeeping: calls, the range of times it was called at, and
  *       misbehaviour after t > fail_after (fail_mode 0 none, 1 return +1,
  *       2 return -1, 3 NaN);
  *   with ODE_FIXTURES_ADAPTIVE defined before the include (test_rk45.c,
- *   test_dop853.c): the wheelset orbit WS, WS_A, WS_T, the counting rhs of
+ *   test_dop853.c, test_adaptive.c): the wheelset orbit WS, WS_A, WS_T,
+ *   the counting rhs of
  *   kinds 0: y' = -y; 1: oscillator y0' = y1, y1' = -y0; 2: y' = 1;
  *   3: Arenstorf; 4 (default): wheelset X, and opts_tol, stats_new, the
  *   event functions g_theta, g_quad.
