@@ -952,6 +952,14 @@ static inline void ws_mu_nu(double l, double one_l, double kl, double h2, double
     *nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
 }
 
+/* 1 - cos x = sin^2 x/(1 + cos x), without the cancellation of 1 - cos x,
+ * from s = sin x and c = cos x > 0 (the fields' state and the period's
+ * orbit). */
+static inline double ws_one_minus_cos(double s, double c)
+{
+    return s * s / (1.0 + c);
+}
+
 /* n(c) = k c^2 - c + l at c = cos psi, given u = 1 - cos psi as well:
  * for c >= 1/2 as n = (k - 1 + l) + u (1 - 2k + k u), for c < 1/2 as
  * (k c - 1) c + l (there the first form's terms, ~k, cancel to ~l).
@@ -1024,8 +1032,8 @@ WS_ALWAYS_INLINE void ws_state_theta(const wheelset_model *m, double theta, ws_s
     s->sth = sin(theta);
     s->W2 = s->cW2 / c2;
     s->W = sqrt(s->W2);
-    s->upsi = s->spsi * s->spsi / (1.0 + s->cpsi);
-    s->uth = s->cth > 0.0 ? s->sth * s->sth / (1.0 + s->cth) : 1.0 - s->cth;
+    s->upsi = ws_one_minus_cos(s->spsi, s->cpsi);
+    s->uth = s->cth > 0.0 ? ws_one_minus_cos(s->sth, s->cth) : 1.0 - s->cth;
     s->Gc2 = ws_gc2(m->l, s->upsi, s->cpsi, s->uth, s->cth);
     s->G = s->Gc2 / c2;
     s->kG = (ws_n_of_u(m->k, ws_kl(m), m->l, s->upsi, s->cpsi) + s->cpsi * s->uth) / c2;
@@ -4128,12 +4136,13 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
     o->l = m->l;
     o->kl = ws_kl(m);
     o->A = A;
-    o->cA = cos(A);
-    o->sA = sin(A);
-    o->uA = o->sA * o->sA / (1.0 + o->cA); /* 1 - cos A, as in ws_state_init */
+    /* cos A, sin A and P(A)^2 = cos^2 A - h^2 sin^2 A > 0 (tangency) as
+     * for every state of the chart */
+    if (ws_psi_part(m, A, &o->cA, &o->sA, &o->P2A) != WHEELSET_OK)
+        return WHEELSET_EDOMAIN;
+    o->uA = ws_one_minus_cos(o->sA, o->cA);
     ahs = o->h * o->sA;
-    o->P2A = (o->cA - ahs) * (o->cA + ahs);
-    if (o->P2A > 0.0 && o->cA - ahs < 1e-3 * o->cA) {
+    if (o->cA - ahs < 1e-3 * o->cA) {
         /* near tangency cos A - h sin A cancels: the rounding of cos A and
          * sin A would be amplified, and the period depends on log W(A) */
         ws_dd s, u, c;
@@ -4142,7 +4151,7 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
         s = ws_dd_mul_d(s, o->h);
         o->P2A = ws_dd_mul(ws_dd_sub(c, s), ws_dd_add(c, s)).hi;
     }
-    if (!(o->P2A > 0.0) || !(o->cA > 0.0))
+    if (!(o->P2A > 0.0))
         return WHEELSET_EDOMAIN;
     o->PA = sqrt(o->P2A);
     o->WA = o->PA / o->cA;
@@ -4374,7 +4383,7 @@ static int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, do
     double n, s2, st, kGc2, Gc2, D, Sig, mA, mB, v;
     cp = cos(psi);
     sp = sin(psi);
-    up = sp * sp / (1.0 + cp); /* 1 - cos psi, psi in [0, pi/2) */
+    up = ws_one_minus_cos(sp, cp); /* psi in [0, pi/2) */
     sx = sin(x);
     cx = cos(x);
     sig = 2.0 * sx * cx * (o->sA * cp + o->cA * sp);

@@ -85,6 +85,14 @@ static inline void ws_mu_nu(double l, double one_l, double kl, double h2, double
     *nu = 1.0 - 0.5 * h2 * (kl + 1.0) + (2.0 * h2 * kl - 5.0) / one_l - (1.0 - 2.0 * l) / kl;
 }
 
+/* 1 - cos x = sin^2 x/(1 + cos x), without the cancellation of 1 - cos x,
+ * from s = sin x and c = cos x > 0 (the fields' state and the period's
+ * orbit). */
+static inline double ws_one_minus_cos(double s, double c)
+{
+    return s * s / (1.0 + c);
+}
+
 /* n(c) = k c^2 - c + l at c = cos psi, given u = 1 - cos psi as well:
  * for c >= 1/2 as n = (k - 1 + l) + u (1 - 2k + k u), for c < 1/2 as
  * (k c - 1) c + l (there the first form's terms, ~k, cancel to ~l).
@@ -157,8 +165,8 @@ WS_ALWAYS_INLINE void ws_state_theta(const wheelset_model *m, double theta, ws_s
     s->sth = sin(theta);
     s->W2 = s->cW2 / c2;
     s->W = sqrt(s->W2);
-    s->upsi = s->spsi * s->spsi / (1.0 + s->cpsi);
-    s->uth = s->cth > 0.0 ? s->sth * s->sth / (1.0 + s->cth) : 1.0 - s->cth;
+    s->upsi = ws_one_minus_cos(s->spsi, s->cpsi);
+    s->uth = s->cth > 0.0 ? ws_one_minus_cos(s->sth, s->cth) : 1.0 - s->cth;
     s->Gc2 = ws_gc2(m->l, s->upsi, s->cpsi, s->uth, s->cth);
     s->G = s->Gc2 / c2;
     s->kG = (ws_n_of_u(m->k, ws_kl(m), m->l, s->upsi, s->cpsi) + s->cpsi * s->uth) / c2;

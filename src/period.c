@@ -238,12 +238,13 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
     o->l = m->l;
     o->kl = ws_kl(m);
     o->A = A;
-    o->cA = cos(A);
-    o->sA = sin(A);
-    o->uA = o->sA * o->sA / (1.0 + o->cA); /* 1 - cos A, as in ws_state_init */
+    /* cos A, sin A and P(A)^2 = cos^2 A - h^2 sin^2 A > 0 (tangency) as
+     * for every state of the chart */
+    if (ws_psi_part(m, A, &o->cA, &o->sA, &o->P2A) != WHEELSET_OK)
+        return WHEELSET_EDOMAIN;
+    o->uA = ws_one_minus_cos(o->sA, o->cA);
     ahs = o->h * o->sA;
-    o->P2A = (o->cA - ahs) * (o->cA + ahs);
-    if (o->P2A > 0.0 && o->cA - ahs < 1e-3 * o->cA) {
+    if (o->cA - ahs < 1e-3 * o->cA) {
         /* near tangency cos A - h sin A cancels: the rounding of cos A and
          * sin A would be amplified, and the period depends on log W(A) */
         ws_dd s, u, c;
@@ -252,7 +253,7 @@ static int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orb
         s = ws_dd_mul_d(s, o->h);
         o->P2A = ws_dd_mul(ws_dd_sub(c, s), ws_dd_add(c, s)).hi;
     }
-    if (!(o->P2A > 0.0) || !(o->cA > 0.0))
+    if (!(o->P2A > 0.0))
         return WHEELSET_EDOMAIN;
     o->PA = sqrt(o->P2A);
     o->WA = o->PA / o->cA;
@@ -484,7 +485,7 @@ static int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, do
     double n, s2, st, kGc2, Gc2, D, Sig, mA, mB, v;
     cp = cos(psi);
     sp = sin(psi);
-    up = sp * sp / (1.0 + cp); /* 1 - cos psi, psi in [0, pi/2) */
+    up = ws_one_minus_cos(sp, cp); /* psi in [0, pi/2) */
     sx = sin(x);
     cx = cos(x);
     sig = 2.0 * sx * cx * (o->sA * cp + o->cA * sp);
