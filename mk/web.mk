@@ -14,17 +14,20 @@
 #                   Chromium (tests/web/check.mjs, DevTools protocol over a pipe,
 #                   served on 127.0.0.1): three geometries against the native
 #                   values (1e-12 relative), bad-input messages, update time,
-#                   screenshots 1280x800 and 400x800 to $(WEB_SHOTS).
+#                   screenshots 1280x800 and 400x800 to $(WEB_SHOTS) (the
+#                   build tree, so that a check leaves the checkout clean;
+#                   `make check-web WEB_SHOTS=docs/explorer/screenshots`
+#                   refreshes the committed ones the README shows).
 #                   Installs what is missing with apt-get when run as root
 #                   (tests/web/ensure-tools.sh).
 # Knobs: WASM_CC (clang), NODE (node), CHROMIUM (chromium), WEB_OUT
-# (docs/explorer), WEB_SHOTS (docs/explorer/screenshots).
+# (docs/explorer), WEB_SHOTS ($(BUILD)/web/screenshots).
 
 WASM_CC   ?= clang
 NODE      ?= node
 CHROMIUM  ?= chromium
 WEB_OUT   ?= docs/explorer
-WEB_SHOTS ?= $(WEB_OUT)/screenshots
+WEB_SHOTS ?= $(BUILD)/web/screenshots
 WASM      := $(BUILD)/web/wheelset.wasm
 WEB_VALUES := $(BUILD)/web/values
 WEB_FILES := index.html explorer.js wheelset.wasm

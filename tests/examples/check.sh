@@ -96,7 +96,7 @@ for exp in examples/*.expected; do
     fi
     if [ -f "examples/$name.cpp" ]; then
         found=1; n=$((n + 1))
-        if [ -n "$EX_HOST_ONLY" ]; then skipped="$skipped $name.cpp(sanitizer build)"
+        if [ -n "$EX_HOST_ONLY" ]; then skipped="$skipped $name.cpp(CFLAGS_EXTRA/LDFLAGS_EXTRA build)"
         elif ! command -v "$CXX" >/dev/null 2>&1; then skipped="$skipped $name.cpp(no $CXX)"
         elif ! command -v "$PKG_CONFIG" >/dev/null 2>&1; then skipped="$skipped $name.cpp(no $PKG_CONFIG)"
         else
@@ -119,7 +119,7 @@ for exp in examples/*.expected; do
         found=1; n=$((n + 1))
         pexp=$exp
         [ -f "examples/${name}_py.expected" ] && pexp=examples/${name}_py.expected
-        if [ -n "$EX_HOST_ONLY" ]; then skipped="$skipped $name.py(sanitizer build)"
+        if [ -n "$EX_HOST_ONLY" ]; then skipped="$skipped $name.py(CFLAGS_EXTRA/LDFLAGS_EXTRA build)"
         elif [ $have_py -eq 0 ]; then skipped="$skipped $name.py(no $PYTHON)"
         else run "$name.py" "$pexp" env WHEELSET_LIBRARY_PATH="$BUILD" "$PYTHON" "examples/$name.py"; fi
     fi
