@@ -148,18 +148,10 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
     for (i = 0; i < WC_NCORE; i++) {
         const wc_row *e = &wc_core[i];
         if (e->on == WC_ON_MODEL) {
-            static const wheelset_model bad[] = {
-                { 0.0, 1.36, 0.1, 1.0 },  /* h = 0 */
-                { -0.5, 1.36, 0.1, 1.0 }, /* h < 0 */
-                { 0.5, 1.36, 1.0, 1.0 },  /* l = 1 */
-                { 0.5, 1.36, 1.5, 1.0 },  /* l > 1 */
-                { 0.5, 0.75, 0.25, 1.0 }, /* k - 1 + l = 0 exactly */
-                { 0.5, 0.5, 0.1, 1.0 },   /* k - 1 + l < 0 */
-            };
             size_t b;
-            for (b = 0; b < sizeof bad / sizeof bad[0]; b++) {
-                assert_int_equal(wheelset_model_check(&bad[b]), WHEELSET_EINVAL);
-                expect_refused(e, &bad[b], good_args, 0, "a non-physical model");
+            for (b = 0; b < WS_NBAD_MODELS; b++) {
+                assert_int_equal(wheelset_model_check(&ws_bad_models[b]), WHEELSET_EINVAL);
+                expect_refused(e, &ws_bad_models[b], good_args, 0, "a non-physical model");
             }
             for (f = 0; f < 4; f++)
                 for (v = 0; v < 3; v++) {
@@ -169,18 +161,11 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
                     expect_refused(e, &m, good_args, 0, "a non-finite model field");
                 }
         } else if (e->on == WC_ON_GEOMETRY) {
-            wheelset_geometry bad[6];
-            size_t b;
-            for (b = 0; b < 6; b++)
-                bad[b] = standard_geometry();
-            bad[0].R = 0.0;
-            bad[1].alpha = 0.0;
-            bad[2].alpha = 1.5707963267948966;
-            bad[3].r = -0.1;
-            bad[4].d = 0.0;
-            bad[5].R = 0.001; /* R-hat = R - h d-hat < 0: k - 1 + l < 0 */
-            for (b = 0; b < 6; b++)
-                expect_refused(e, &bad[b], good_args, 0, "a non-physical geometry");
+            int b;
+            for (b = 0; b < WS_NBAD_GEOMETRIES; b++) {
+                wheelset_geometry bad = bad_geometry(b);
+                expect_refused(e, &bad, good_args, 0, "a non-physical geometry");
+            }
             for (f = 0; f < 5; f++)
                 for (v = 0; v < 3; v++) {
                     wheelset_geometry g = standard_geometry();

@@ -122,18 +122,14 @@ static void test_nonfinite_arguments(void **state)
 
 static void test_nonfinite_and_nonphysical_objects(void **state)
 {
-    static const wheelset_model bad_m[] = {
-        { 0.0, 1.36, 0.1, 1.0 }, { -0.5, 1.36, 0.1, 1.0 }, { 0.5, 1.36, 1.0, 1.0 },
-        { 0.5, 1.36, 1.5, 1.0 }, { 0.5, 0.75, 0.25, 1.0 }, { 0.5, 0.5, 0.1, 1.0 },
-    };
     size_t i, b;
     int f, v;
     (void)state;
     for (i = 0; i < WC_NBEYOND; i++) {
         const wc_row *e = &wc_beyond[i];
         if (e->on == WC_ON_MODEL) {
-            for (b = 0; b < sizeof bad_m / sizeof bad_m[0]; b++)
-                expect(e, &bad_m[b], good_args, 0, WHEELSET_EINVAL, "a non-physical model");
+            for (b = 0; b < WS_NBAD_MODELS; b++)
+                expect(e, &ws_bad_models[b], good_args, 0, WHEELSET_EINVAL, "a non-physical model");
             for (f = 0; f < 4; f++)
                 for (v = 0; v < 3; v++) {
                     wheelset_model m = good_model;
@@ -141,18 +137,11 @@ static void test_nonfinite_and_nonphysical_objects(void **state)
                     expect(e, &m, good_args, 0, WHEELSET_EINVAL, "a non-finite model field");
                 }
         } else {
-            wheelset_geometry bad[7];
-            for (b = 0; b < 7; b++)
-                bad[b] = standard_geometry();
-            bad[0].R = 0.0;
-            bad[1].alpha = 0.0;
-            bad[2].alpha = 1.5707963267948966;
-            bad[3].r = -0.1;
-            bad[4].d = 0.0;
-            bad[5].R = 0.001;
-            bad[6].alpha = -0.1;
-            for (b = 0; b < 7; b++)
-                expect(e, &bad[b], good_args, 0, WHEELSET_EINVAL, "a non-physical geometry");
+            int gb;
+            for (gb = 0; gb < WS_NBAD_GEOMETRIES; gb++) {
+                wheelset_geometry bad = bad_geometry(gb);
+                expect(e, &bad, good_args, 0, WHEELSET_EINVAL, "a non-physical geometry");
+            }
             for (f = 0; f < 5; f++)
                 for (v = 0; v < 3; v++) {
                     wheelset_geometry g = standard_geometry();
