@@ -728,7 +728,7 @@ WHEELSET_API int wheelset_invariant(const wheelset_model *m, double psi, double 
  * for every physical model and 0 < |A| <= A_max: relative error below 1e-13
  * (measured against a 100-digit reference, confirmed at 200 digits, on
  * 508 log-uniform random models of the box h in [1e-8, 1e3],
- * l in [0, 1 - 1e-15], k - 1 + l in [1e-15, 1e6]: at most 5.7e-15;
+ * l in [0, 1 - 1e-15], k - 1 + l in [1e-15, 1e6]: at most 5.5e-15;
  * docs/PERFORMANCE.md).  Trapezoidal rule, or near the separatrix and
  * near tangency a sinh-mapped adaptive Gauss-Kronrod 7-15 rule.  Every
  * cancelling difference (1 - cos theta, k - G, 1 - l, k - 1 + l) is
