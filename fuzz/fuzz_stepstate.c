@@ -15,30 +15,18 @@
  *     bit, t never beyond t_end; EINVAL only when a vector was damaged (a
  *     non-finite y, which the library never stores).
  * Every right-hand side stops after a call budget. */
+#define WS_DOC_METHOD_TABLE
 #include "fuzz_common.h"
 
 #define NMAX 4
 #define HDR 20 /* work_len(n) = 20 + nvec n (wheelset.h) */
 #define BUDGET 20000L
 
-typedef struct method {
-    const char *name;
-    size_t (*work_len)(size_t n);
-    int (*init)(wheelset_rhs f, void *user, size_t n, double t0, const double *y0, double t_end,
-                const wheelset_rk45_opts *opts, double *state, size_t state_len);
-    int (*step)(wheelset_rhs f, void *user, double *state, double *t, double *y);
-    int (*get)(const double *state, double *t, double *y, wheelset_rk45_stats *stats);
-    int (*dense)(const double *state, double t, double *y);
-    int (*event)(double *state, wheelset_event g, void *user, int direction, double t_after,
-                 int *found, double *t_root, double *y_root);
-} method;
-
-static const method methods[2] = {
-    { "wheelset_rk45", wheelset_rk45_work_len, wheelset_rk45_init, wheelset_rk45_step,
-      wheelset_rk45_get, wheelset_rk45_dense, wheelset_rk45_event },
-    { "wheelset_dop853", wheelset_dop853_work_len, wheelset_dop853_init, wheelset_dop853_step,
-      wheelset_dop853_get, wheelset_dop853_dense, wheelset_dop853_event },
-};
+/* RK45 and DOP853 share one API shape: the table of tests/doc_codes.h
+ * (through checked wrappers: every code must be in the function's documented
+ * list, abort() otherwise) */
+typedef ws_doc_method method;
+#define methods ws_doc_methods
 
 typedef struct sys {
     int kind; /* 0 linear, 1 X, 2 Z, 3 XT, 4 Y */

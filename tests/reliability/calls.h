@@ -94,11 +94,10 @@ static int rel_rk4(const rel_input *in, double *o)
     memcpy(o, y, sizeof y);
     return rc;
 }
-typedef int (*rel_drive_fn)(wheelset_rhs, void *, size_t, double *, double, double *,
-                            const wheelset_rk45_opts *, double *, wheelset_rk45_stats *);
-static int rel_adaptive(const rel_input *in, double *o, rel_drive_fn drive, size_t wlen)
+static int rel_adaptive(const rel_input *in, double *o, const ws_doc_method *M)
 {
     double y[3], work[128], t = 0.0;
+    const size_t wlen = M->work_len(3);
     wheelset_rk45_opts op;
     wheelset_rk45_stats st;
     int rc;
@@ -110,14 +109,14 @@ static int rel_adaptive(const rel_input *in, double *o, rel_drive_fn drive, size
     op.atol = 1e-12;
     st.size = sizeof st;
     y[0] = in->A; y[1] = 0.0; y[2] = 0.0;
-    rc = drive(wheelset_rhs_XT, (void *)(uintptr_t)&in->m, 3, &t, 1.5, y, &op, work, &st);
+    rc = M->drive(wheelset_rhs_XT, (void *)(uintptr_t)&in->m, 3, &t, 1.5, y, &op, work, &st);
     o[0] = t; o[1] = y[0]; o[2] = y[1]; o[3] = y[2];
     o[4] = rel_z2d(st.nfev); o[5] = rel_z2d(st.naccept); o[6] = rel_z2d(st.nreject); o[7] = st.h_last;
     o[8] = rel_z2d(wlen);
     return rc;
 }
-static int rel_rk45(const rel_input *in, double *o) { return rel_adaptive(in, o, wheelset_rk45, wheelset_rk45_work_len(3)); }
-static int rel_dop853(const rel_input *in, double *o) { return rel_adaptive(in, o, wheelset_dop853, wheelset_dop853_work_len(3)); }
+static int rel_rk45(const rel_input *in, double *o) { return rel_adaptive(in, o, &ws_doc_methods[0]); }
+static int rel_dop853(const rel_input *in, double *o) { return rel_adaptive(in, o, &ws_doc_methods[1]); }
 static int rel_g_psi(double t, const double *y, double *g, void *user)
 {
     (void)t;
@@ -126,12 +125,10 @@ static int rel_g_psi(double t, const double *y, double *g, void *user)
     return 0;
 }
 /* the _until drivers: from (A, 0) until psi crosses zero (T/4), 4 times */
-typedef int (*rel_until_fn)(wheelset_rhs, void *, size_t, double *, double, double *,
-                            const wheelset_rk45_opts *, wheelset_event, void *, int, double *,
-                            wheelset_rk45_stats *);
-static int rel_until(const rel_input *in, double *o, rel_until_fn until, size_t wlen)
+static int rel_until(const rel_input *in, double *o, const ws_doc_method *M)
 {
     double y[2], work[128], t = 0.0;
+    const size_t wlen = M->work_len(2);
     wheelset_rk45_opts op;
     wheelset_rk45_stats st;
     int rc = WHEELSET_EVENT;
@@ -145,15 +142,15 @@ static int rel_until(const rel_input *in, double *o, rel_until_fn until, size_t 
     st.size = sizeof st;
     y[0] = in->A; y[1] = 0.0;
     for (k = 0; k < 4 && rc == WHEELSET_EVENT; k++) {
-        rc = until(wheelset_rhs_X, (void *)(uintptr_t)&in->m, 2, &t, 50.0, y, &op, rel_g_psi,
-                   NULL, 0, work, &st);
+        rc = M->until(wheelset_rhs_X, (void *)(uintptr_t)&in->m, 2, &t, 50.0, y, &op, rel_g_psi,
+                      NULL, 0, work, &st);
         o[3 * k] = t; o[3 * k + 1] = y[0]; o[3 * k + 2] = y[1];
     }
     o[12] = rel_z2d(st.nfev); o[13] = rel_z2d(st.naccept); o[14] = st.h_last;
     return rc == WHEELSET_EVENT ? WHEELSET_OK : rc; /* stopping at the roots is success */
 }
-static int rel_rk45_until(const rel_input *in, double *o) { return rel_until(in, o, wheelset_rk45_until, wheelset_rk45_work_len(2)); }
-static int rel_dop853_until(const rel_input *in, double *o) { return rel_until(in, o, wheelset_dop853_until, wheelset_dop853_work_len(2)); }
+static int rel_rk45_until(const rel_input *in, double *o) { return rel_until(in, o, &ws_doc_methods[0]); }
+static int rel_dop853_until(const rel_input *in, double *o) { return rel_until(in, o, &ws_doc_methods[1]); }
 /* init, 40 steps with dense output at the midpoint and events psi = 0, get,
  * the last step's interval */
 static int rel_stepping(const rel_input *in, double *o, const ws_doc_method *M)
