@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "wheelset.h"
 
@@ -74,6 +75,40 @@ static inline double calls_at(const double *err, const double *calls, int n, dou
             return exp(log(calls[i]) + f * (log(calls[i + 1]) - log(calls[i])));
         }
     return NAN;
+}
+
+/* splitmix64: uniform in [0, 1), the state advanced in *state. */
+static inline double bench_urand(uint64_t *state)
+{
+    uint64_t z = (*state += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    z ^= z >> 31;
+    return (double)(z >> 11) * 0x1.0p-53;
+}
+
+/* log-uniform in [lo, hi] */
+static inline double bench_logu(uint64_t *state, double lo, double hi)
+{
+    return exp(log(lo) + (log(hi) - log(lo)) * bench_urand(state));
+}
+
+/* A model of the header's box, log-uniform: h in [1e-8, 1e3]; l = 0 (10%),
+ * in [1e-16, 0.5] (45%) or 1 - [1e-15, 0.5] (45%); k - 1 + l in
+ * [1e-15, 1e6]; V = 1 (bench_worst, bench_sens). */
+static inline void bench_box_model(uint64_t *state, wheelset_model *m)
+{
+    double u = bench_urand(state), e;
+    m->h = bench_logu(state, 1e-8, 1e3);
+    if (u < 0.1)
+        m->l = 0.0;
+    else if (u < 0.55)
+        m->l = bench_logu(state, 1e-16, 0.5);
+    else
+        m->l = 1.0 - bench_logu(state, 1e-15, 0.5);
+    e = bench_logu(state, 1e-15, 1e6);
+    m->k = (1.0 - m->l) + e;
+    m->V = 1.0;
 }
 
 #endif

@@ -15,26 +15,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "bench_common.h"
 #include "timing.h"
 #include "wheelset.h"
 
 #define TRIALS 5
 
 static uint64_t rng_state = 0x5deece66du;
-
-static double urand(void)
-{
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15u);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-    z ^= z >> 31;
-    return (double)(z >> 11) * 0x1.0p-53;
-}
-
-static double logu(double lo, double hi)
-{
-    return exp(log(lo) + (log(hi) - log(lo)) * urand());
-}
 
 static volatile double sink;
 
@@ -72,18 +59,13 @@ int main(int argc, char **argv)
         if (i < 0) {
             m = std_m;
         } else {
-            double u = urand(), e;
-            m.h = logu(1e-8, 1e3);
-            m.l = u < 0.1 ? 0.0 : u < 0.55 ? logu(1e-16, 0.5) : 1.0 - logu(1e-15, 0.5);
-            e = logu(1e-15, 1e6);
-            m.k = (1.0 - m.l) + e;
-            m.V = 1.0;
+            bench_box_model(&rng_state, &m);
         }
         if (wheelset_max_amplitude(&m, &Am) != WHEELSET_OK)
             continue;
         A[0] = Am;
         A[1] = 0.5 * Am;
-        A[2] = Am * logu(1e-6, 1.0);
+        A[2] = Am * bench_logu(&rng_state, 1e-6, 1.0);
         for (j = 0; j < 3; j++) {
             int rp, rs;
             double tp = time_one(0, &m, A[j], &rp), ts = time_one(1, &m, A[j], &rs);

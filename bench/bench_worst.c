@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "bench_common.h"
 #include "timing.h"
 #include "wheelset.h"
 
@@ -57,36 +58,6 @@ typedef struct worst {
 #define BENCH_RETRIALS 25
 
 static uint64_t rng_state = 0x9e3779b97f4a7c15u;
-
-/* splitmix64, uniform in [0, 1) */
-static double urand(void)
-{
-    uint64_t z = (rng_state += 0x9e3779b97f4a7c15u);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
-    z ^= z >> 31;
-    return (double)(z >> 11) * 0x1.0p-53;
-}
-
-static double logu(double lo, double hi)
-{
-    return exp(log(lo) + (log(hi) - log(lo)) * urand());
-}
-
-static void draw_model(wheelset_model *m)
-{
-    double u = urand(), e;
-    m->h = logu(1e-8, 1e3);
-    if (u < 0.1)
-        m->l = 0.0;
-    else if (u < 0.55)
-        m->l = logu(1e-16, 0.5);
-    else
-        m->l = 1.0 - logu(1e-15, 0.5);
-    e = logu(1e-15, 1e6);
-    m->k = (1.0 - m->l) + e;
-    m->V = 1.0;
-}
 
 static wheelset_geometry geometry_of(const wheelset_model *m)
 {
@@ -173,7 +144,7 @@ int main(int argc, char **argv)
         wheelset_geometry g;
         double Amax = 0.0, A, t, psi, theta;
         int rc;
-        draw_model(&m);
+        bench_box_model(&rng_state, &m);
         if (wheelset_model_check(&m) != WHEELSET_OK) {
             i--; /* rounding of k made it non-physical: draw again */
             continue;
@@ -183,7 +154,9 @@ int main(int argc, char **argv)
         if (rc == WHEELSET_OK)
             (void)wheelset_max_amplitude(&m, &Amax);
         for (f = 0; f < F_COUNT; f++) {
-            A = f == F_PERIOD_AMAX ? Amax : f == F_PERIOD_RAND ? Amax * logu(1e-6, 1.0) : 0.5 * Amax;
+            A = f == F_PERIOD_AMAX   ? Amax
+                : f == F_PERIOD_RAND ? Amax * bench_logu(&rng_state, 1e-6, 1.0)
+                                     : 0.5 * Amax;
             psi = 0.3 * Amax;
             /* theta well inside the band |theta| < ~h (1 - l) sqrt(k - 1 + l) A */
             theta = 0.2 * psi * m.h * sqrt(fmin(1.0, m.k - (1.0 - m.l))) * (1.0 - m.l);
