@@ -111,4 +111,15 @@ static inline void bench_box_model(uint64_t *state, wheelset_model *m)
     m->V = 1.0;
 }
 
+/* y'' = -y as y0' = y1, y1' = -y0: about 1 ns per call, so that a driver's
+ * time per step is its own (bench_drivers, bench_integrators). */
+static inline int bench_rhs_harmonic(double t, const double *y, double *dydt, void *user)
+{
+    (void)t;
+    (void)user;
+    dydt[0] = y[1];
+    dydt[1] = -y[0];
+    return 0;
+}
+
 #endif

@@ -479,14 +479,6 @@ static int plain_dop853(wheelset_rhs f, void *user, size_t n, double *t, double 
 
 /* ------------------------------------------------------------ harness */
 
-static int rhs_harmonic(double t, const double *y, double *dydt, void *user)
-{
-    (void)t;
-    (void)user;
-    dydt[0] = y[1];
-    dydt[1] = -y[0];
-    return 0;
-}
 
 enum { LIB_RK45, PLAIN_DP5, LIB_DOP853, PLAIN_DOP853, PLAIN_DOP853_S75, NDRV };
 static const char *const drv_name[NDRV] = {
@@ -583,7 +575,7 @@ static problem orbit_X(double T)
 static problem harmonic(void)
 {
     problem p;
-    p.f = rhs_harmonic;
+    p.f = bench_rhs_harmonic;
     p.user = NULL;
     p.y0[0] = 1.0;
     p.y0[1] = 0.0;

@@ -182,16 +182,8 @@ static void table_work_precision(double T)
 }
 
 /* Work per step beyond the RHS, measured directly: the harmonic oscillator
- * y'' = -y costs ~1 ns per call, so the time per step is the integrator's own. */
-static int rhs_harmonic(double t, const double *y, double *dydt, void *user)
-{
-    (void)t;
-    (void)user;
-    dydt[0] = y[1];
-    dydt[1] = -y[0];
-    return 0;
-}
-
+ * y'' = -y (bench_rhs_harmonic) costs ~1 ns per call, so the time per step is
+ * the integrator's own. */
 static void table_overhead(void)
 {
     static const double tols[] = { 1e-6, 1e-9, 1e-12 };
@@ -214,7 +206,7 @@ static void table_overhead(void)
                 double t = 0.0, y[2] = { 1.0, 0.0 }, t0;
                 o.rtol = o.atol = tols[i];
                 t0 = bench_now();
-                methods[mi].drv(rhs_harmonic, NULL, 2, &t, 200.0 * 3.141592653589793, y, &o, work, &st);
+                methods[mi].drv(bench_rhs_harmonic, NULL, 2, &t, 200.0 * 3.141592653589793, y, &o, work, &st);
                 s[r] = (bench_now() - t0) * 1e9 / (double)(st.naccept + st.nreject);
                 sink = y[0];
             }
