@@ -347,12 +347,13 @@ static void test_F12_sens_takes_the_period_refusal(void **state)
     assert_true(T == -1.0);
     for (i = 0; i < 5; i++)
         assert_true(dT[i] == -1.0);
-    m.V = 1.0; /* T is fine now: any refusal of the partials is theirs */
+    /* V = 1: T is fine (3.06e79), the partials still do not settle (their
+     * own ENOCONV, measured; OK with the period's T if they are ever made to
+     * settle here) */
+    m.V = 1.0;
     assert_int_equal(wheelset_period(&m, A, &T1), WHEELSET_OK);
     rs = wheelset_period_sens(&m, A, &T, dT);
-    assert_true(rs == WHEELSET_OK || rs == WHEELSET_ENOCONV || rs == WHEELSET_EDOMAIN);
-    if (rs == WHEELSET_OK)
-        assert_true(T == T1);
+    assert_true(rs == WHEELSET_ENOCONV || (rs == WHEELSET_OK && T == T1));
 }
 
 int main(void)
