@@ -23,6 +23,15 @@
 #define WS_ALWAYS_INLINE static inline
 #endif
 
+/* For the rare paths of a hot function (the double-double fallbacks of the
+ * period's orbit point), kept out of line so that the common path's values
+ * stay in registers. */
+#if defined(__GNUC__)
+#define WS_NOINLINE static __attribute__((noinline))
+#else
+#define WS_NOINLINE static
+#endif
+
 /* pi, for the formulas that need it (one definition for the amalgamation). */
 #define WS_PI 3.14159265358979323846
 

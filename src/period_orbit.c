@@ -60,21 +60,24 @@ static const double ws_inv_odd[10] = {
     1.0 / 13.0, 1.0 / 15.0, 1.0 / 17.0, 1.0 / 19.0, 1.0 / 21.0,
 };
 
-/* q - atan q, without cancellation for small |q|. */
-static double ws_q_minus_atan(double q)
+/* q - atan q, without cancellation for small |q|: for |q| < 1/8 the
+ * series q^3 (1/3 - z/5 + z^2/7 - ... - z^9/21), z = q^2 < 1/64 (10 terms
+ * reach 2^-120 relative), summed by Estrin's scheme (pairs c_2j - c_2j+1 z,
+ * then z^2, z^4, z^8), whose chain of dependent operations is 4 deep
+ * instead of Horner's 10 (measured once against 200-bit mpmath on 200,000
+ * q: within 4.5 ulp of q - atan q, Horner's within 3.5). */
+WS_ALWAYS_INLINE double ws_q_minus_atan(double q)
 {
-    double q2, t, s;
-    int n;
+    double z, z2, z4, s;
     if (fabs(q) >= 0.125)
         return q - atan(q);
-    /* q^3/3 - q^5/5 + ...: |q|^2 < 1/64, 10 terms reach 2^-120 relative. */
-    q2 = q * q;
-    s = 0.0;
-    for (n = 10; n >= 1; n--) {
-        t = ws_inv_odd[n - 1];
-        s = t - q2 * s;
-    }
-    return q * q2 * s;
+    z = q * q;
+    z2 = z * z;
+    z4 = z2 * z2;
+    s = ((ws_inv_odd[0] - ws_inv_odd[1] * z) + (ws_inv_odd[2] - ws_inv_odd[3] * z) * z2)
+        + ((ws_inv_odd[4] - ws_inv_odd[5] * z) + (ws_inv_odd[6] - ws_inv_odd[7] * z) * z2) * z4
+        + (ws_inv_odd[8] - ws_inv_odd[9] * z) * (z4 * z4);
+    return q * z * s;
 }
 
 /* n(cos A) in double-double, rounded: the sign that decides closure within
@@ -143,6 +146,8 @@ int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *
         return WHEELSET_EDOMAIN;
     o->PA = sqrt(o->P2A);
     o->WA = o->PA / o->cA;
+    o->cA2WA = o->cA * o->cA * o->WA;
+    o->ih = 1.0 / o->h;
     o->nA = ws_n_of_u(o->k, o->kl, o->l, o->uA, o->cA);
     /* near the saddle n(cos A) is a difference of terms up to 1/rho times
      * larger (rho = n(cos A)/(k - 1 + l)); the double value then carries a
@@ -162,7 +167,7 @@ int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *
 /* n(c) at c = 1 - u, with c - cos A = cc >= 0 given directly: from n(cos A)
  * when k (c + cos A) - 1 >= 0 (two positive terms near the saddle), else
  * from k - 1 + l (ws_n_of_u). */
-static double ws_orbit_n(const ws_orbit *o, double u, double cc)
+WS_ALWAYS_INLINE double ws_orbit_n(const ws_orbit *o, double u, double cc)
 {
     double w = o->k * ((1.0 - u) + o->cA) - 1.0;
     return w >= 0.0 ? o->nA + cc * w : ws_n_of_u(o->k, o->kl, o->l, u, 1.0 - u);
@@ -329,7 +334,7 @@ static int ws_orbit_dd_ready(const ws_orbit *o)
  * insensitive (condition ~1) to the rounding of P(A) itself.  Relative
  * error about 1e-31 R.  Requires ws_orbit_dd_ready.
  */
-static double ws_orbit_beta_dd(const ws_orbit *o, double x)
+WS_NOINLINE double ws_orbit_beta_dd(const ws_orbit *o, double x)
 {
     const ws_orbit_dd *d = o->dd;
     ws_dd one = ws_dd_make(1.0, 0.0), s2x, u2x, c2x, sp, cp, up, sig, P2, P, W, Sp, PP, Sw;
@@ -456,7 +461,7 @@ static int ws_margins_dd(const ws_orbit *o, double psi, double *mA, double *mB)
 int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *margin,
                    ws_node *nd)
 {
-    double cp, sp, up, sig, dc, P2, P, W, Sp, PP, Sw, a, bma, amc, beta, q, F;
+    double cp, sp, up, sig, dc, P2, P, icp, W, Sp, PP, Sw, rS, rH, a, bma, amc, beta, q, F;
     double n, s2, st, kGc2, Gc2, D, Sig, mA, mB, v;
     cp = cos(psi);
     sp = sin(psi);
@@ -468,19 +473,23 @@ int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *m
     if (!(P2 > 0.0) || !(cp > 0.0))
         return WHEELSET_EDOMAIN;
     P = sqrt(P2);
-    W = P / cp;
+    icp = 1.0 / cp;
+    W = P * icp;
     Sp = P + o->PA;
     PP = P * o->PA;
     Sw = W + o->WA;
-    a = W / (Sp * PP);
-    bma = W * (o->B * (sp * sp * o->P2A + o->sA * o->sA) / (1.0 + PP)) / (Sp * PP * (o->h2 + PP));
-    amc = -(cp * W * o->uA + o->cA * o->WA * up) / (cp * cp * o->cA * o->cA * o->WA * Sp * Sw);
+    /* the divisions by Sp PP, h^2 + PP and cos^2 psi shared (reciprocals) */
+    rS = 1.0 / (Sp * PP);
+    rH = 1.0 / (o->h2 + PP);
+    a = W * rS;
+    bma = a * (o->B * (sp * sp * o->P2A + o->sA * o->sA) / (1.0 + PP)) * rH;
+    amc = -(cp * W * o->uA + o->cA * o->WA * up) * (icp * icp) / (o->cA2WA * Sp * Sw);
     a *= o->kl;
     bma *= o->l;
     beta = a + bma + amc;
-    q = o->h * (o->B * sig / Sp) / (o->h2 + PP);
+    q = o->h * (o->B * sig / Sp) * rH;
     if (a + bma - amc <= WS_BETA_COND * beta) {
-        F = sig * o->h2 * beta + (o->l * W / o->h) * ws_q_minus_atan(q);
+        F = sig * o->h2 * beta + (o->l * W * o->ih) * ws_q_minus_atan(q);
     } else {
         /* the bracket cancels: the integral of positive terms, or where its
          * rule needs many nodes and double-double resolves the bracket, the
@@ -490,7 +499,7 @@ int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *m
         ws_orbit_gl_panels(o, L, &r);
         if (2 * r.m * r.npt > WS_BETA_DD_NODES && a + bma - amc <= WS_BETA_DD_COND * beta
             && ws_orbit_dd_ready(o))
-            F = sig * o->h2 * ws_orbit_beta_dd(o, x) + (o->l * W / o->h) * ws_q_minus_atan(q);
+            F = sig * o->h2 * ws_orbit_beta_dd(o, x) + (o->l * W * o->ih) * ws_q_minus_atan(q);
         else
             F = ws_orbit_F_integral(o, W, cp, up, dPp, L, &r);
     }
@@ -501,7 +510,7 @@ int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *m
     st = sqrt(s2);
     kGc2 = n + cp * F;
     Gc2 = ws_gc2(o->l, up, cp, F, 1.0 - F);
-    D = Gc2 * kGc2 * o->h2 / (cp * cp * cp * cp) + s2 * W * W;
+    D = Gc2 * kGc2 * o->h2 * ((icp * icp) * (icp * icp)) + s2 * W * W;
     if (!(D > 0.0))
         return WHEELSET_EDOMAIN;
     v = o->A * cp * D / (st * W);

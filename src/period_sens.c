@@ -227,7 +227,7 @@ static ws_dual ws_sens_F_leibniz(const ws_orbit *o, const ws_orbit_sens *s, ws_d
  * points (on a short interval next to a zero of n, the fixed nodes'
  * partials would be a difference of terms each as large as the result's
  * scale). */
-static ws_dual ws_sens_F_integral(const ws_orbit *o, const ws_orbit_sens *s, ws_dual2 W, ws_dual2 P,
+WS_NOINLINE ws_dual ws_sens_F_integral(const ws_orbit *o, const ws_orbit_sens *s, ws_dual2 W, ws_dual2 P,
                                  ws_dual2 cp, ws_dual2 up, double nb, ws_dual2 sig_h, ws_dual2 Sp)
 {
     if (fabs(s->P2A.d[0]) > WS_SENS_LEIBNIZ * o->P2A || fabs(s->P2A.d[1]) > WS_SENS_LEIBNIZ * o->P2A)
