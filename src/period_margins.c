@@ -423,7 +423,7 @@ static int ws_refine_margin(const ws_orbit *o, const double marg[WS_NSAMPLE + 1]
                             const ws_node nd[WS_NSAMPLE + 1], double step, int proven[WS_NSAMPLE],
                             const ws_node *nd2)
 {
-    double probe, e;
+    double probe;
     int s, smin = 1, rc;
     if (!ws_interval_proven(o, proven, nd2, 0)) {
         rc = ws_refine_turning(o, marg, nd, step);
@@ -439,8 +439,11 @@ static int ws_refine_margin(const ws_orbit *o, const double marg[WS_NSAMPLE + 1]
     if (smin == WS_NSAMPLE) {
         if (ws_interval_proven(o, proven, nd2, WS_NSAMPLE - 1))
             return WHEELSET_OK;
-        e = 0.5 * WS_PI - 0.125 * step;
-        rc = ws_margin_at(o, e, &probe, NULL);
+        /* eps = pi/2 - step/8 = 63 pi/128, the last node of the 64-interval
+         * sum: its trigonometry from the table */
+        const double *t = ws_trap_node(WS_NTABLE - 1);
+        double f;
+        rc = ws_orbit_integrand_at(o, t[0], t[1], t[2], &f, &probe, NULL);
         if (rc != WHEELSET_OK)
             return rc;
         if (!(probe >= 0.0))
