@@ -65,18 +65,28 @@ static const double ws_inv_odd[10] = {
  * reach 2^-120 relative), summed by Estrin's scheme (pairs c_2j - c_2j+1 z,
  * then z^2, z^4, z^8), whose chain of dependent operations is 4 deep
  * instead of Horner's 10 (measured once against 200-bit mpmath on 200,000
- * q: within 4.5 ulp of q - atan q, Horner's within 3.5). */
+ * q: within 4.5 ulp of q - atan q, Horner's within 3.5).  Only the terms
+ * above 2^-64 of the first are summed: all 10 for |q| >= 2^-8, 4 below
+ * (z^4 < 2^-64), 2 below 2^-27 (z^2 < 2^-108), so that no power of z
+ * underflows where q^3 does not (a subnormal operand or result costs a
+ * hundred cycles on x86). */
 WS_ALWAYS_INLINE double ws_q_minus_atan(double q)
 {
-    double z, z2, z4, s;
-    if (fabs(q) >= 0.125)
+    double aq = fabs(q), z, z2, z4, s;
+    if (aq >= 0.125)
         return q - atan(q);
     z = q * q;
-    z2 = z * z;
-    z4 = z2 * z2;
-    s = ((ws_inv_odd[0] - ws_inv_odd[1] * z) + (ws_inv_odd[2] - ws_inv_odd[3] * z) * z2)
-        + ((ws_inv_odd[4] - ws_inv_odd[5] * z) + (ws_inv_odd[6] - ws_inv_odd[7] * z) * z2) * z4
-        + (ws_inv_odd[8] - ws_inv_odd[9] * z) * (z4 * z4);
+    if (aq >= 0x1p-8) {
+        z2 = z * z;
+        z4 = z2 * z2;
+        s = ((ws_inv_odd[0] - ws_inv_odd[1] * z) + (ws_inv_odd[2] - ws_inv_odd[3] * z) * z2)
+            + ((ws_inv_odd[4] - ws_inv_odd[5] * z) + (ws_inv_odd[6] - ws_inv_odd[7] * z) * z2) * z4
+            + (ws_inv_odd[8] - ws_inv_odd[9] * z) * (z4 * z4);
+    } else if (aq >= 0x1p-27) {
+        s = (ws_inv_odd[0] - ws_inv_odd[1] * z) + (ws_inv_odd[2] - ws_inv_odd[3] * z) * (z * z);
+    } else {
+        s = ws_inv_odd[0] - ws_inv_odd[1] * z;
+    }
     return q * z * s;
 }
 
