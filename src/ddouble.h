@@ -323,10 +323,12 @@ static inline void ws_dd_sin_omc_tab(double x, ws_dd *s, ws_dd *u)
     *s = x < 0.0 ? ws_dd_neg(S) : S;
 }
 /* x - atan x for a double-double x: for |x| < 1/8 as x^3 (1/3 - x^2/5 +
- * ...) (20 terms, no cancellation); above, atan x from the halving
- * atan x = 2 atan(x/(1 + sqrt(1 + x^2))) down to |x| < 1/8 and the same
- * series, then subtracted (x - atan x >= x^3/4 there: no cancellation
- * beyond a factor ~40).  Finite |x| below ~1e150. */
+ * ...) (the terms above 2^-110 of the first, no cancellation); above, atan
+ * x from the halving atan x = 2 atan(x/(1 + sqrt(1 + x^2))) down to
+ * |x| < 1/8 and the same series, then subtracted: x - atan x >= x^3/4 for
+ * |x| <= 1, so the subtraction cancels at most 4/x^2 <= 256-fold, just
+ * above 1/8 (tests/test_ddouble_trig.c: within 2^-98 relative from 1e-40 to
+ * 1e6, 58 units of 2^-104 at x = 0.145).  Finite |x| below ~1e150. */
 static inline ws_dd ws_dd_x_minus_atan(ws_dd x)
 {
     /* 1/(2n + 1), n = 1..20, as hi, lo (60-digit mpmath,
@@ -354,14 +356,19 @@ static inline ws_dd ws_dd_x_minus_atan(ws_dd x)
         { 0.024390243902439025, -8.46206573647223e-19 },
     };
     ws_dd one = ws_dd_make(1.0, 0.0), y = x, y2, ser = ws_dd_make(0.0, 0.0), at;
-    double scale = 1.0;
-    int n;
+    double scale = 1.0, p;
+    int n, nt;
     while (!(fabs(y.hi) < 0.125)) {
         y = ws_dd_div(y, ws_dd_add(one, ws_dd_sqrt(ws_dd_add(one, ws_dd_mul(y, y)))));
         scale *= 2.0;
     }
     y2 = ws_dd_mul(y, y);
-    for (n = 20; n >= 1; n--)
+    /* the terms above 2^-110 of the first: y^2 < 1/64, so at most 19 (at
+     * most 3 for |y| < 1e-7, as on orbits next to the separatrix with a
+     * small h) */
+    for (nt = 1, p = y2.hi; nt < 20 && p > 0x1p-110; nt++)
+        p *= y2.hi;
+    for (n = nt; n >= 1; n--)
         ser = ws_dd_add_sloppy(ws_dd_make(inv_odd[n - 1][0], inv_odd[n - 1][1]),
                                ws_dd_neg(ws_dd_mul(y2, ser)));
     ser = ws_dd_mul(ws_dd_mul(y2, y), ser); /* y - atan y */

@@ -8,7 +8,12 @@
  * [-pi/2, pi/2]: the ends of the table's intervals and one ulp either side,
  * tiny, uniform and log-uniform x.  Tolerance 2^-103 relative (2 units of
  * 2^-104: the format's resolution is 2^-106, a few operations' roundings
- * accumulate; the largest error is printed).
+ * accumulate; the largest error is printed).  And x - atan x
+ * (ws_dd_x_minus_atan, the margins' double-double q - atan q) against
+ * tests/reference/dd_atan_ref.h (mpmath at 250 digits, gen_dd_atan_ref.py)
+ * at 444 double-double x from 1e-40 to 1e6, both signs: tolerance 2^-96
+ * relative (above 1/8 the halvings' atan is subtracted from x, which
+ * cancels up to 4/x^2 = 256-fold there: 58 units of 2^-104 at x = 0.145).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -20,6 +25,7 @@
 #include <stdio.h>
 
 #include "../src/ddouble.h"
+#include "reference/dd_atan_ref.h"
 #include "reference/dd_trig_ref.h"
 
 #define NELEM(a) (sizeof(a) / sizeof((a)[0]))
@@ -72,11 +78,32 @@ static void test_sin_omc_tab(void **state)
     check("ws_dd_sin_omc_tab", ws_dd_sin_omc_tab);
 }
 
+static void test_x_minus_atan(void **state)
+{
+    double tol = ldexp(1.0, -96), worst = 0.0;
+    size_t i, bad = 0;
+    (void)state;
+    for (i = 0; i < NELEM(dd_atan_ref); i++) {
+        const double *r = dd_atan_ref[i];
+        double e = dd_rel_err(ws_dd_x_minus_atan(ws_dd_make(r[0], r[1])), r + 2);
+        if (e > worst)
+            worst = e;
+        if (!(e <= tol) && bad++ < 5)
+            print_error("x - atan x at %.17g + %.3g: rel err %.3g > %.3g\n", r[0], r[1], e, tol);
+    }
+    print_message("ws_dd_x_minus_atan: %u values, max rel err %.3g (units of 2^-104: %.2f)\n",
+                  (unsigned)NELEM(dd_atan_ref), worst, ldexp(worst, 104));
+    if (bad)
+        fail_msg("x - atan x: %u of %u values off by more than 2^-96", (unsigned)bad,
+                 (unsigned)NELEM(dd_atan_ref));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sin_omc),
         cmocka_unit_test(test_sin_omc_tab),
+        cmocka_unit_test(test_x_minus_atan),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
