@@ -13,6 +13,8 @@
  *                     double cannot decide, double-double
  *   period_margins.c  the physical-orbit predicate (the margins' minimum
  *                     along the orbit) that defines A_max
+ *   period_slope.c    a bound of the second order for the margins between
+ *                     two orbit points (the minimiser's early exit)
  *   period_quad.c     the quadrature rules: trapezoidal, sinh-mapped
  *                     adaptive Gauss-Kronrod
  *   period_sens.c     the partials of the integrand in dual arithmetic and
@@ -135,8 +137,12 @@ int ws_orbit_integrand(const ws_orbit *o, double eps, double *f, double *margin,
 
 /* period_margins.c */
 double ws_orbit_layer(const ws_orbit *o);
+double ws_margins_terms(const ws_orbit *o);
 int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd,
                       ws_samples *smp, int quad);
+
+/* period_slope.c */
+int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need);
 
 /* period_sens.c */
 int ws_quad_integrand_at(const ws_orbit *o, double ce, double se, double sh2, double f[WS_NV]);

@@ -76,9 +76,11 @@ static int ws_margin_at(const ws_orbit *o, double eps, double *m, ws_node *nd)
  * each bounded below on the box term by term (cos psi, P decrease and
  * 1 - cos psi, sin^2 psi increase with psi;
  * F, sin theta increase with theta; k > 0) and n(c) = k c^2 - c + l (convex)
- * by its smallest value on [cos psi_a, cos psi_b].
+ * by its smallest value on [cos psi_a, cos psi_b].  Bits of the margins
+ * proven: 1 the base margin, 2 the apex margin (set when l = 0: no apex
+ * margin).
  */
-static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn)
+static int ws_margins_box_bits(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn)
 {
     /* every term times h > 0 (no division on the common path) */
     double Fhi = b->F * (1.0 + WS_BOX_SLACK), Flo = a->F * (1.0 - WS_BOX_SLACK);
@@ -89,10 +91,9 @@ static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b,
     double nb = o->h * ((((1.0 - o->l) - a->up) - b->cp * Fhi) - kh2s) - sig;
     double tb = o->h * (fabs(1.0 - o->l) + a->up + b->cp * Fhi + kh2s) + sig;
     double nmin, na, ta;
-    if (!(nb > WS_BOX_SLACK * tb))
-        return 0;
+    int bits = nb > WS_BOX_SLACK * tb ? 1 : 0;
     if (!o->apex)
-        return 1;
+        return bits | 2;
     nmin = a->n < b->n ? a->n : b->n;
     if (o->k * a->cp < 0.5 && o->k * b->cp > 0.5) { /* the vertex c = 1/(2k) of n inside */
         nmin = o->l - 0.25 / o->k;
@@ -100,13 +101,19 @@ static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b,
     }
     na = o->h * (nmin + a->cp * Flo) - sig;
     ta = o->h * (tn + a->cp * a->F) + sig;
-    return na > WS_BOX_SLACK * ta;
+    return na > WS_BOX_SLACK * ta ? bits | 2 : bits;
+}
+
+/* True when ws_margins_box_bits proves both margins. */
+static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn)
+{
+    return ws_margins_box_bits(o, a, b, tn) == 3;
 }
 
 /* The terms of n(cos psi) at psi = A, the largest on the orbit (as
  * ws_n_of_u forms it; every node's n is n(cos A) plus a product, or formed
- * the same way): its rounding is below a few ulp of them (ws_margins_box). */
-static double ws_box_terms(const ws_orbit *o)
+ * the same way): its rounding is below a few ulp of them (ws_margins_box, ws_margins_slope). */
+double ws_margins_terms(const ws_orbit *o)
 {
     return o->uA <= 0.5 ? o->kl + o->uA * (fabs(1.0 - 2.0 * o->k) + o->k * o->uA)
                         : o->k + 1.0 + fabs(o->l);
@@ -125,7 +132,7 @@ static double ws_box_terms(const ws_orbit *o)
 static int ws_margins_bounded(const ws_orbit *o, const ws_node *nd, int n, int *proven)
 {
     int s, all = 1;
-    double tn = ws_box_terms(o);
+    double tn = ws_margins_terms(o);
     for (s = 0; s < n; s++)
         proven[s] = 0;
     if (!(o->k > 0.0))
@@ -144,7 +151,7 @@ static int ws_margins_bounded(const ws_orbit *o, const ws_node *nd, int n, int *
 static int ws_interval_proven(const ws_orbit *o, int proven[WS_NSAMPLE], const ws_node *nd2, int s)
 {
     if (proven[s] == 0 && nd2) {
-        double tn = ws_box_terms(o);
+        double tn = ws_margins_terms(o);
         const ws_node *h = nd2 + (size_t)2 * (size_t)s; /* the interval's first node */
         proven[s] = ws_margins_box(o, &h[0], &h[1], tn) && ws_margins_box(o, &h[1], &h[2], tn) ? 1 : -1;
     }
@@ -202,10 +209,21 @@ typedef struct ws_cover {
     double tn;
 } ws_cover;
 
-/* The box between points i and i + 1 of the cover. */
+/* The margins between points i and i + 1 of the cover: each proven by its
+ * box or, where that is too coarse (next to a small margin), by the bound
+ * of the second order along the orbit (ws_margins_slope; the margins at
+ * both points were evaluated >= 0). */
 static void ws_cover_box(const ws_orbit *o, ws_cover *c, int i)
 {
-    c->proven[i] = c->boxok && ws_margins_box(o, &c->nd[i], &c->nd[i + 1], c->tn);
+    int bits;
+    if (!c->boxok) {
+        c->proven[i] = 0;
+        return;
+    }
+    bits = ws_margins_box_bits(o, &c->nd[i], &c->nd[i + 1], c->tn);
+    if (bits != 3)
+        bits |= ws_margins_slope(o, &c->nd[i], &c->nd[i + 1], c->tn, 3 & ~bits);
+    c->proven[i] = bits == 3;
 }
 
 /* The cover of [a, b] by the ends' nodes na, nb. */
@@ -213,7 +231,7 @@ static void ws_cover_init(const ws_orbit *o, ws_cover *c, double a, const ws_nod
                           const ws_node *nb)
 {
     c->boxok = o->k > 0.0;
-    c->tn = ws_box_terms(o);
+    c->tn = ws_margins_terms(o);
     c->n = 2;
     c->eps[0] = a;
     c->nd[0] = *na;
