@@ -122,6 +122,7 @@ int ws_trap_needs16(const ws_samples *smp);
 int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd);
 int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *margin,
                    ws_node *nd);
+int ws_orbit_dd_ready(const ws_orbit *o);
 /* The Gauss-Legendre rule of the integral form of 1 - cos theta: m panels
  * of 2 npt nodes, the npt nonnegative nodes x and their weights wt. */
 typedef struct ws_gl_rule {

@@ -292,7 +292,7 @@ static double ws_orbit_F_integral(const ws_orbit *o, double W, double cp, double
 
 /* The turning-point values in double-double (o->dd), computed on first
  * use: 0 when P(A)^2 is not positive there (then nothing is cached). */
-static int ws_orbit_dd_ready(const ws_orbit *o)
+int ws_orbit_dd_ready(const ws_orbit *o)
 {
     ws_orbit_dd *d = o->dd;
     ws_dd one = ws_dd_make(1.0, 0.0), s, c;

@@ -60,6 +60,48 @@ static void ws_slope_node_of(const ws_orbit *o, const ws_node *nd, int apex, dou
     s->dbeta = WS_SLOPE_SLACK * o->k * nd->P / o->B + (dXa + WS_SLOPE_SLACK * Xa) / nd->P;
 }
 
+/* The orbit's constants of E in double-double, rounded: beta_A =
+ * (cos A - kap)/P(A) and Q_A = beta_A^2 - (B - h^2 k^2)/B^2 (each a
+ * difference that cancels near the separatrix and the tangency: cos A -
+ * kap ~ 1e-8 P(A) and B - h^2 k^2 ~ 0 on the family where the saddle lies on
+ * the tangency limit).  0 when the turning point's double-double values
+ * are not available. */
+static int ws_slope_orbit(const ws_orbit *o, double *bA, double *QA)
+{
+    const ws_orbit_dd *d = o->dd;
+    ws_dd kap, b, hk, q0;
+    if (!ws_orbit_dd_ready(o))
+        return 0;
+    kap = ws_dd_add(ws_dd_make(o->l, 0.0), ws_dd_div(ws_dd_mul_d(d->h2, o->k), d->B));
+    b = ws_dd_div(ws_dd_sub(d->cA, kap), d->PA);
+    hk = ws_two_prod(o->h, o->k);
+    q0 = ws_dd_div(ws_dd_sub(d->B, ws_dd_mul(hk, hk)), ws_dd_mul(d->B, d->B));
+    *bA = b.hi + b.lo;
+    *QA = ws_dd_sub(ws_dd_mul(b, b), q0).hi;
+    return 1;
+}
+
+/* A node's E and beta from the orbit's constants instead of its own values
+ * (where those do not resolve E: its error ~1e-16 of X^2, E can be far
+ * smaller): beta_r = beta_A + (l/h) atan(h (P_r - P(A))/(h^2 + P_r P(A))),
+ * Q_r = Q_A + (beta_r - beta_A)(beta_r + beta_A) and E_r =
+ * (P_r^2 + h^2) Q_r + C2 P_r^2 + C1 P_r beta_r + C0, in double with an
+ * error of a few ulp of those terms (beta_A and Q_A rounded once, P_r
+ * within a few ulp). */
+static void ws_slope_node_dd(const ws_orbit *o, const ws_node *nd, double bA, double QA, double C2,
+                             double C1, double C0, ws_slope_node *s)
+{
+    double P = nd->P, db = o->l / o->h * atan(o->h * (P - o->PA) / (o->h2 + P * o->PA));
+    double Q = QA + db * (bA + db + bA), H = P * P + o->h2;
+    s->P = P;
+    s->beta = bA + db;
+    s->dbeta = WS_SLOPE_SLACK * (fabs(bA) + fabs(db));
+    s->E = H * Q + C2 * P * P + C1 * P * s->beta + C0;
+    s->dE = WS_SLOPE_SLACK * (H * (fabs(QA) + fabs(db) * (2.0 * fabs(bA) + fabs(db))) + fabs(C2) * P * P
+                              + C1 * P * fabs(s->beta) + fabs(C0));
+    s->X = s->dX = s->Y = 0.0; /* not used */
+}
+
 /* lo, hi of the product of the intervals [a0, a1] and [b0, b1]. */
 static void ws_interval_mul(double a0, double a1, double b0, double b1, double *lo, double *hi)
 {
@@ -80,50 +122,64 @@ static void ws_interval_mul(double a0, double a1, double b0, double b1, double *
 
 /*
  * True when E (below) is proven positive on the interval [Pa, Pb] from its
- * end r (sgn = 1: r = a, the smaller P; -1: r = b): when E increases,
- * beyond its error, from r over the whole interval (then E(P) > E(P_r), and
- * the margin at r was evaluated >= 0), or when E(P_r) exceeds its error by
- * more than E can fall over the interval.
- * E(P) - E_r = (P - P_r) (L(P) + rho M(P)) with
- *   L(P) = (P + P_r)(Q_r + C2) + C1 beta_r  (linear in P),
- *   M(P) = C1 P + (P^2 + h^2)(beta(P) + beta_r),
- *   rho = (beta(P) - beta_r)/(P - P_r) in [l/(h^2 + Pb^2), l/(h^2 + Pa^2)]
- * (the mean value of beta' = l/(h^2 + P^2) between P and P_r), and
- * Q_r = (E_r - C2 P_r^2 - C1 P_r beta_r - C0)/(P_r^2 + h^2).
+ * end r (sgn = 1: r = a, the smaller P; -1: r = b), by Taylor's theorem at
+ * P_r: with tau = |P - P_r| in [0, Pb - Pa],
+ *   E(P) >= E_r + s1 tau + c tau^2/2,  s1 = sgn E'(P_r) (less its error),
+ *   c <= E'' on the interval,
+ * where, from E = H Q(beta) + C2 P^2 + C1 P beta + C0 (H = P^2 + h^2,
+ * beta' = l/H, Q' = 2 beta beta'),
+ *   E'  = 2 P Q + 2 l beta + 2 C2 P + C1 beta + C1 l P/H,
+ *   E'' = 2 Q + 4 l P beta/H + 2 l^2/H + 2 C2 + C1 l/H + C1 l (h^2 - P^2)/H^2,
+ * Q_r = (E_r - C2 P_r^2 - C1 P_r beta_r - C0)/H_r and, on the interval,
+ * beta - beta_r between 0 and (P - P_r) l/(h^2 + Pa^2) (the atan term of
+ * beta, exactly: it does not carry beta_r's error), Q = Q_r +
+ * (beta - beta_r)(beta + beta_r).  Either E increases from r all over the
+ * interval (s1 > 0 and s1 + c (Pb - Pa)/2 > 0: then E > E_r, and the
+ * margin at r was evaluated >= 0) or the lower bound's minimum over tau is
+ * positive outright (E_r beyond its error).  The loss is that of c's
+ * interval over the interval's width, times tau^2: of the third order.
  */
 static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slope_node *b,
                          const ws_slope_node *r, double sgn, double C2, double C1, double C0)
 {
-    double Pa = a->P, Pb = b->P, Pr = r->P, h2 = o->h2, Hr = Pr * Pr + h2;
-    double Qr = (r->E - C2 * Pr * Pr - C1 * Pr * r->beta - C0) / Hr;
-    double rlo = o->l / (h2 + Pb * Pb), rhi = o->l / (h2 + Pa * Pa);
-    /* beta(P) + beta_r = 2 beta_r + (beta(P) - beta_r) on the interval,
-     * widened by twice beta_r's error */
-    double w0 = -(Pr - Pa) * rhi - 2.0 * r->dbeta, w1 = (Pb - Pr) * rhi + 2.0 * r->dbeta;
-    double La = (Pa + Pr) * (Qr + C2) + C1 * r->beta, Lb = (Pb + Pr) * (Qr + C2) + C1 * r->beta;
-    double Mlo, Mhi, Hlo = Pa * Pa + h2, Hhi = Pb * Pb + h2, Slo, Shi, RMlo, RMhi, Lmin, err, drop;
-    ws_interval_mul(Hlo, Hhi, 2.0 * r->beta + w0, 2.0 * r->beta + w1, &Slo, &Shi);
-    Mlo = C1 * Pa + Slo;
-    Mhi = C1 * Pb + Shi;
-    ws_interval_mul(rlo, rhi, Mlo, Mhi, &RMlo, &RMhi);
-    /* the side of L + rho M that must be positive */
-    if (sgn > 0.0)
-        Lmin = (La < Lb ? La : Lb) + RMlo;
-    else
-        Lmin = -(La > Lb ? La : Lb) - RMhi;
-    /* errors: beta_r (dL/dbeta_r = C1 - (P + P_r) C1 P_r/(P_r^2 + h^2)),
-     * E_r (dL/dE_r = (P + P_r)/(P_r^2 + h^2)), and the rounding of the
-     * bound's own terms */
-    err = C1 * r->dbeta * (1.0 + (Pb + Pr) * Pr / Hr) + (Pb + Pr) * r->dE / Hr
-          + WS_SLOPE_SLACK * ((Pb + Pr) * (fabs(Qr) + fabs(C2) + (fabs(r->E) + fabs(C2) * Pr * Pr
-                                                                   + C1 * Pr * fabs(r->beta) + fabs(C0)) / Hr)
-                              + C1 * fabs(r->beta) + fabs(RMlo) + fabs(RMhi));
-    if (Lmin > err) /* E > E_r >= 0 (the margin at r was evaluated >= 0) */
+    double Pa = a->P, Pb = b->P, Pr = r->P, h2 = o->h2, l = o->l, Hr = Pr * Pr + h2;
+    double Ha = Pa * Pa + h2, Hb = Pb * Pb + h2, dP = Pb - Pa, rhi = l / Ha;
+    double Qr = (r->E - C2 * Pr * Pr - C1 * Pr * r->beta - C0) / Hr, dQ = r->dE / Hr;
+    /* beta - beta_r on the interval (exact: the atan term), and beta_r's
+     * error db */
+    double w0 = -(Pr - Pa) * rhi, w1 = (Pb - Pr) * rhi, db = r->dbeta;
+    double d1, dd1, s1, lo, t0, t1, u0, u1, c, cabs, tau, fmin, fend;
+    /* E'(P_r), and its error from E_r (through Q_r) and beta_r */
+    d1 = 2.0 * Pr * Qr + 2.0 * l * r->beta + 2.0 * C2 * Pr + C1 * r->beta + C1 * l * Pr / Hr;
+    dd1 = 2.0 * Pr * dQ + fabs(2.0 * l + C1 - 2.0 * Pr * C1 * Pr / Hr) * db
+          + WS_SLOPE_SLACK * (2.0 * Pr * fabs(Qr) + 2.0 * l * fabs(r->beta) + 2.0 * fabs(C2) * Pr
+                              + C1 * fabs(r->beta) + C1 * l * Pr / Hr);
+    s1 = sgn * d1 - dd1;
+    /* c: the lower end of E'' on the interval, term by term (the
+     * coefficients 4 l, 2 l^2 + C1 l, C1 l are >= 0) */
+    ws_interval_mul(w0, w1, 2.0 * r->beta + w0 - 2.0 * db, 2.0 * r->beta + w1 + 2.0 * db, &t0, &t1); /* Q - Q_r */
+    lo = 2.0 * (Qr + t0) - 2.0 * dQ;
+    cabs = 2.0 * (fabs(Qr) + fabs(t0) + fabs(t1));
+    ws_interval_mul(Pa / Hb, Pb / Ha, r->beta + w0 - db, r->beta + w1 + db, &u0, &u1); /* P beta/H */
+    lo += 4.0 * l * u0;
+    cabs += 4.0 * l * (fabs(u0) + fabs(u1));
+    lo += (2.0 * l * l + C1 * l) / Hb;
+    ws_interval_mul(h2 - Pb * Pb, h2 - Pa * Pa, 1.0 / (Hb * Hb), 1.0 / (Ha * Ha), &u0, &u1);
+    lo += C1 * l * u0;
+    cabs += (2.0 * l * l + C1 * l) / Ha + C1 * l * (fabs(u0) + fabs(u1)) + 2.0 * fabs(C2);
+    c = lo + 2.0 * C2 - WS_SLOPE_SLACK * cabs;
+    /* E increases from r over the whole interval: E > E_r >= 0 */
+    if (s1 > 0.0 && s1 + 0.5 * c * dP > WS_SLOPE_SLACK * (fabs(s1) + 0.5 * cabs * dP))
         return 1;
-    /* else E >= E_r + |P - P_r| (Lmin - err): E > 0 outright when E_r
-     * exceeds its error by more than the interval can lose */
-    drop = (Pb - Pa) * (Lmin - err);
-    return r->E - r->dE + drop > WS_SLOPE_SLACK * (fabs(r->E) + r->dE - drop);
+    /* else the smallest of E_r - dE_r + s1 tau + c tau^2/2 over [0, dP] */
+    fend = r->E - r->dE + s1 * dP + 0.5 * c * dP * dP;
+    fmin = r->E - r->dE < fend ? r->E - r->dE : fend;
+    if (c > 0.0 && s1 < 0.0) {
+        tau = -s1 / c;
+        if (tau < dP)
+            fmin = r->E - r->dE + 0.5 * s1 * tau;
+    }
+    return fmin > WS_SLOPE_SLACK * (fabs(r->E) + r->dE + fabs(s1) * dP + 0.5 * cabs * dP * dP);
 }
 
 /*
@@ -151,16 +207,18 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
  * turning point: Q_r = (E_r - ...)/(P_r^2 + h^2) then carries no
  * cancellation of beta^2 against (B - h^2 k^2)/B^2, and the bound is as
  * accurate as the node.  If E increases away from an end r over the whole
- * interval (ws_slope_from: the slope of E at r plus the variation of the
- * slope over the interval, both bounded, i.e. a bound of the second order in
- * the interval's width, where ws_margins_box is of the first), then
- * E > E_r >= 0 there: the margin is positive.  Next to an end where the
+ * interval (ws_slope_from: the slope of E at r and a lower bound of its
+ * second derivative over the interval, by Taylor's theorem; the bound loses
+ * at the third order in the interval's width, where ws_margins_box loses at
+ * the first), then E > E_r >= 0 there: the margin is positive; or E_r is
+ * positive beyond its error and E cannot fall below zero.  Next to an end where the
  * margin is within rounding of zero but its slope is not, this proves an
  * interval as wide as the slope's own scale allows.
  */
 int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need)
 {
-    int bits = 0, which;
+    int bits = 0, which, orbit = -1;
+    double bA = 0.0, QA = 0.0;
     if (!(o->k > 0.0) || !(o->l >= 0.0) || !(o->h > 0.0) || !(a->P > 0.0) || !(a->P < b->P))
         return 0;
     for (which = 1; which <= 2; which++) {
@@ -179,6 +237,18 @@ int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, doub
             C2 = 0.0;
             C1 = 2.0 * o->l;
         }
+        if (ws_slope_from(o, &sa, &sb, &sa, 1.0, C2, C1, C0)
+            || ws_slope_from(o, &sa, &sb, &sb, -1.0, C2, C1, C0)) {
+            bits |= which;
+            continue;
+        }
+        /* E and beta at the ends from the orbit's constants */
+        if (orbit < 0)
+            orbit = ws_slope_orbit(o, &bA, &QA);
+        if (!orbit)
+            continue;
+        ws_slope_node_dd(o, a, bA, QA, C2, C1, C0, &sa);
+        ws_slope_node_dd(o, b, bA, QA, C2, C1, C0, &sb);
         if (ws_slope_from(o, &sa, &sb, &sa, 1.0, C2, C1, C0)
             || ws_slope_from(o, &sa, &sb, &sb, -1.0, C2, C1, C0))
             bits |= which;
