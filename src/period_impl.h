@@ -142,8 +142,14 @@ double ws_margins_terms(const ws_orbit *o);
 int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd,
                       ws_samples *smp, int quad);
 
-/* period_slope.c */
-int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need);
+/* period_slope.c: the orbit's constants beta_A, Q_A of the bound (state
+ * -1: not yet computed, 0: not available, 1: computed) */
+typedef struct ws_slope_consts {
+    int state;
+    double bA, QA;
+} ws_slope_consts;
+int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need,
+                     ws_slope_consts *sc);
 
 /* period_sens.c */
 int ws_quad_integrand_at(const ws_orbit *o, double ce, double se, double sh2, double f[WS_NV]);

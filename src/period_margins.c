@@ -198,32 +198,25 @@ static int ws_margins_sampled(const ws_orbit *o, const ws_node nd[WS_NSAMPLE + 1
 #define WS_COVER_MAX 24
 
 /* The points evaluated by ws_min_margin (and the ends of its interval), in
- * increasing eps, with their nodes, and whether ws_margins_box proves the
- * margins positive between each point and the next (boxok = 0: the box is
- * not valid, for k <= 0). */
+ * increasing eps, with their nodes; between each point and the next, the
+ * margins proven positive (bits[i]: 1 base, 2 apex, by ws_margins_box, and
+ * where the bracket needs it by ws_margins_slope, tried once: slope[i]);
+ * boxok = 0: no bound is valid (k <= 0).  sc: the orbit's constants of
+ * ws_margins_slope, computed once. */
 typedef struct ws_cover {
     double eps[WS_COVER_MAX];
     ws_node nd[WS_COVER_MAX];
-    int proven[WS_COVER_MAX];
+    int bits[WS_COVER_MAX], slope[WS_COVER_MAX];
     int n, boxok;
     double tn;
+    ws_slope_consts sc;
 } ws_cover;
 
-/* The margins between points i and i + 1 of the cover: each proven by its
- * box or, where that is too coarse (next to a small margin), by the bound
- * of the second order along the orbit (ws_margins_slope; the margins at
- * both points were evaluated >= 0). */
+/* The box between points i and i + 1 of the cover. */
 static void ws_cover_box(const ws_orbit *o, ws_cover *c, int i)
 {
-    int bits;
-    if (!c->boxok) {
-        c->proven[i] = 0;
-        return;
-    }
-    bits = ws_margins_box_bits(o, &c->nd[i], &c->nd[i + 1], c->tn);
-    if (bits != 3)
-        bits |= ws_margins_slope(o, &c->nd[i], &c->nd[i + 1], c->tn, 3 & ~bits);
-    c->proven[i] = bits == 3;
+    c->bits[i] = c->boxok ? ws_margins_box_bits(o, &c->nd[i], &c->nd[i + 1], c->tn) : 0;
+    c->slope[i] = 0;
 }
 
 /* The cover of [a, b] by the ends' nodes na, nb. */
@@ -232,6 +225,7 @@ static void ws_cover_init(const ws_orbit *o, ws_cover *c, double a, const ws_nod
 {
     c->boxok = o->k > 0.0;
     c->tn = ws_margins_terms(o);
+    c->sc.state = -1;
     c->n = 2;
     c->eps[0] = a;
     c->nd[0] = *na;
@@ -255,7 +249,8 @@ static void ws_cover_add(const ws_orbit *o, ws_cover *c, double eps, const ws_no
     for (t = c->n; t > i; t--) {
         c->eps[t] = c->eps[t - 1];
         c->nd[t] = c->nd[t - 1];
-        c->proven[t] = c->proven[t - 1];
+        c->bits[t] = c->bits[t - 1];
+        c->slope[t] = c->slope[t - 1];
     }
     c->n++;
     c->eps[i] = eps;
@@ -264,16 +259,26 @@ static void ws_cover_add(const ws_orbit *o, ws_cover *c, double eps, const ws_no
     ws_cover_box(o, c, i);
 }
 
-/* True when the cover's boxes prove the margins positive on [a, b]: every
- * interval of the cover that meets it is proven. */
-static int ws_cover_proves(const ws_cover *c, double a, double b)
+/* True when the cover proves the margins positive on [a, b]: both margins
+ * on every interval of the cover that meets it, by its box or, where that
+ * is too coarse (next to a small margin), by the bound of the second order
+ * along the orbit (ws_margins_slope; the margins at both points were
+ * evaluated >= 0). */
+static int ws_cover_proves(const ws_orbit *o, ws_cover *c, double a, double b)
 {
     int i;
     if (!c->boxok)
         return 0;
-    for (i = 0; i + 1 < c->n; i++)
-        if (c->eps[i + 1] >= a && c->eps[i] <= b && !c->proven[i])
+    for (i = 0; i + 1 < c->n; i++) {
+        if (!(c->eps[i + 1] >= a && c->eps[i] <= b) || c->bits[i] == 3)
+            continue;
+        if (!c->slope[i]) {
+            c->bits[i] |= ws_margins_slope(o, &c->nd[i], &c->nd[i + 1], c->tn, 3 & ~c->bits[i], &c->sc);
+            c->slope[i] = 1;
+        }
+        if (c->bits[i] != 3)
             return 0;
+    }
     return 1;
 }
 
@@ -369,7 +374,7 @@ static int ws_min_margin(const ws_orbit *o, double a, const ws_node *na, double 
                 fv = fu;
             }
         }
-        if (ws_cover_proves(&cov, a, b))
+        if (ws_cover_proves(o, &cov, a, b))
             return WHEELSET_OK;
     }
     return WHEELSET_OK;

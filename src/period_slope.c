@@ -186,7 +186,8 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
  * Bits of the margins (1: base, 2: apex) proven positive on the orbit
  * between the nodes a and b (a the smaller eps, so the smaller P), given
  * that both margins are >= 0 at a and b (they were evaluated there), for
- * k > 0 and l >= 0; tn = ws_margins_terms(o), the terms of n(cos A).
+ * k > 0 and l >= 0; tn = ws_margins_terms(o), the terms of n(cos A); sc
+ * caches the orbit's constants (state -1 on the first call for an orbit).
  * Along the orbit, with c = cos psi, u = cos theta and
  * P^2 = B c^2 - h^2 (B = 1 + h^2), the first integral I(psi, theta) =
  * I(A, 0) (wheelset_invariant) is linear in u:
@@ -215,10 +216,10 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
  * margin is within rounding of zero but its slope is not, this proves an
  * interval as wide as the slope's own scale allows.
  */
-int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need)
+int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need,
+                     ws_slope_consts *sc)
 {
-    int bits = 0, which, orbit = -1;
-    double bA = 0.0, QA = 0.0;
+    int bits = 0, which;
     if (!(o->k > 0.0) || !(o->l >= 0.0) || !(o->h > 0.0) || !(a->P > 0.0) || !(a->P < b->P))
         return 0;
     for (which = 1; which <= 2; which++) {
@@ -243,12 +244,12 @@ int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, doub
             continue;
         }
         /* E and beta at the ends from the orbit's constants */
-        if (orbit < 0)
-            orbit = ws_slope_orbit(o, &bA, &QA);
-        if (!orbit)
+        if (sc->state < 0)
+            sc->state = ws_slope_orbit(o, &sc->bA, &sc->QA);
+        if (!sc->state)
             continue;
-        ws_slope_node_dd(o, a, bA, QA, C2, C1, C0, &sa);
-        ws_slope_node_dd(o, b, bA, QA, C2, C1, C0, &sb);
+        ws_slope_node_dd(o, a, sc->bA, sc->QA, C2, C1, C0, &sa);
+        ws_slope_node_dd(o, b, sc->bA, sc->QA, C2, C1, C0, &sb);
         if (ws_slope_from(o, &sa, &sb, &sa, 1.0, C2, C1, C0)
             || ws_slope_from(o, &sa, &sb, &sb, -1.0, C2, C1, C0))
             bits |= which;

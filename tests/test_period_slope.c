@@ -67,6 +67,7 @@ static void node_margins(const ws_orbit *o, const ws_node *nd, double *mA, doubl
 static void check_interval(const ws_orbit *o, double a, double b, slope_count *c)
 {
     ws_node na, nb, nd;
+    ws_slope_consts sc;
     double f, ma, mb, mA, mB, tA, tB;
     int need = o->apex ? 3 : 1, bits, i, neg = 0;
     if (!(a >= 0.0 && b <= 0.5 * WS_PI && a < b))
@@ -75,7 +76,8 @@ static void check_interval(const ws_orbit *o, double a, double b, slope_count *c
         || ws_orbit_integrand(o, b, &f, &mb, &nb) != WHEELSET_OK || !(ma >= 0.0) || !(mb >= 0.0))
         return;
     c->intervals++;
-    bits = ws_margins_slope(o, &na, &nb, ws_margins_terms(o), need);
+    sc.state = -1;
+    bits = ws_margins_slope(o, &na, &nb, ws_margins_terms(o), need, &sc);
     c->proven += bits != 0;
     for (i = 0; i < NPTS; i++) {
         double e, m;
