@@ -86,8 +86,8 @@ static int ws_slope_orbit(const ws_orbit *o, double *bA, double *QA)
  * smaller): beta_r = beta_A + (l/h) atan(h (P_r - P(A))/(h^2 + P_r P(A))),
  * Q_r = Q_A + (beta_r - beta_A)(beta_r + beta_A) and E_r =
  * (P_r^2 + h^2) Q_r + C2 P_r^2 + C1 P_r beta_r + C0, in double with an
- * error of a few ulp of those terms (beta_A and Q_A rounded once, P_r
- * within a few ulp). */
+ * error of a few ulp of those terms (beta_A and Q_A rounded once, P_r and
+ * P(A) within a few ulp). */
 static void ws_slope_node_dd(const ws_orbit *o, const ws_node *nd, double bA, double QA, double C2,
                              double C1, double C0, ws_slope_node *s)
 {
@@ -95,7 +95,9 @@ static void ws_slope_node_dd(const ws_orbit *o, const ws_node *nd, double bA, do
     double Q = QA + db * (bA + db + bA), H = P * P + o->h2;
     s->P = P;
     s->beta = bA + db;
-    s->dbeta = WS_SLOPE_SLACK * (fabs(bA) + fabs(db));
+    /* beta_A rounded once, the atan term within a few ulp and through
+     * P(A) (within a few ulp; d/dP(A) of it is -l/(h^2 + P(A)^2)) */
+    s->dbeta = WS_SLOPE_SLACK * (fabs(bA) + fabs(db) + o->l * o->PA / (o->h2 + o->PA * o->PA));
     s->E = H * Q + C2 * P * P + C1 * P * s->beta + C0;
     s->dE = WS_SLOPE_SLACK * (H * (fabs(QA) + fabs(db) * (2.0 * fabs(bA) + fabs(db))) + fabs(C2) * P * P
                               + C1 * P * fabs(s->beta) + fabs(C0));
@@ -200,7 +202,8 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
  *   h^2 (X^2 - Y^2)/P^2 = E(P) = (P^2 + h^2) Q(beta) + C2 P^2 + C1 P beta + C0,
  *   Q(beta) = beta^2 - (B - h^2 k^2)/B^2,  C0 = l (l + 2 k h^2/B),
  *   apex: C2 = 0, C1 = 2 l;  base: C2 = k^2 h^2 (h^2 - 1)/B, C1 = 2 (k h^2 + l)
- * (tests/derive/slope_identity.py checks it symbolically).  Where X > 0 the
+ * (tests/derive/slope_identity.py checks it symbolically and on orbits at
+ * 50 digits).  Where X > 0 the
  * margin has the sign of E, a function of P alone on the orbit, and P
  * increases with eps.  The base margin's X increases with P (beta does, for
  * l >= 0), so X > 0 between a and b when it is at a.  E_r and beta_r are
@@ -212,9 +215,12 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
  * second derivative over the interval, by Taylor's theorem; the bound loses
  * at the third order in the interval's width, where ws_margins_box loses at
  * the first), then E > E_r >= 0 there: the margin is positive; or E_r is
- * positive beyond its error and E cannot fall below zero.  Next to an end where the
- * margin is within rounding of zero but its slope is not, this proves an
- * interval as wide as the slope's own scale allows.
+ * positive beyond its error and E cannot fall below zero.  Next to an end
+ * where the margin is within rounding of zero but its slope is not, this
+ * proves an interval as wide as the slope's own scale allows.  Where the
+ * node's values do not resolve E (next to the separatrix with l ~ 1e-16,
+ * E ~ 1e-17 of X^2), E and beta at the ends are taken from the orbit's
+ * constants in double-double instead (ws_slope_node_dd).
  */
 int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need,
                      ws_slope_consts *sc)
