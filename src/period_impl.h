@@ -146,7 +146,7 @@ int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_d
  * -1: not yet computed, 0: not available, 1: computed) */
 typedef struct ws_slope_consts {
     int state;
-    double bA, QA;
+    double bA, dbA, QA, dQA; /* with bounds of their errors */
 } ws_slope_consts;
 int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need,
                      ws_slope_consts *sc);

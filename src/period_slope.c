@@ -60,25 +60,44 @@ static void ws_slope_node_of(const ws_orbit *o, const ws_node *nd, int apex, dou
     s->dbeta = WS_SLOPE_SLACK * o->k * nd->P / o->B + (dXa + WS_SLOPE_SLACK * Xa) / nd->P;
 }
 
-/* The orbit's constants of E in double-double, rounded: beta_A =
- * (cos A - kap)/P(A) and Q_A = beta_A^2 - (B - h^2 k^2)/B^2 (each a
- * difference that cancels near the separatrix and the tangency: cos A -
- * kap ~ 1e-8 P(A) and B - h^2 k^2 ~ 0 on the family where the saddle lies on
- * the tangency limit).  0 when the turning point's double-double values
- * are not available. */
-static int ws_slope_orbit(const ws_orbit *o, double *bA, double *QA)
+/* Relative error of a double-double operation chain of the orbit's
+ * constants (a few operations of 2^-104 each on the turning point's sine
+ * and 1 - cosine, which are within 2^-103): 1e-30 of the terms. */
+#define WS_SLOPE_DD 1e-30
+
+/*
+ * The orbit's constants of E in double-double, rounded, with bounds of
+ * their errors: beta_A = (cos A - kap)/P(A) and Q_A = beta_A^2 -
+ * (B - h^2 k^2)/B^2 (each a difference that cancels near the separatrix
+ * and the tangency: cos A - kap ~ 1e-8 P(A), and B - h^2 k^2 ~ 0 on the
+ * family where the saddle lies on the tangency limit).  The errors are
+ * those of the double-double terms, not of the results: cos A - kap within
+ * WS_SLOPE_DD (cos A + kap), P(A) within WS_SLOPE_DD (cos^2 A +
+ * h^2 sin^2 A)/P(A)^2 relative (P(A)^2 = cos^2 A - h^2 sin^2 A cancels
+ * near tangency), Q_A within WS_SLOPE_DD (beta_A^2 + (B + h^2 k^2)/B^2)
+ * plus 2 beta_A times beta_A's error, and the roundings to double.  0
+ * when the turning point's double-double values are not available.
+ */
+static int ws_slope_orbit(const ws_orbit *o, ws_slope_consts *sc)
 {
     const ws_orbit_dd *d = o->dd;
-    ws_dd kap, b, hk, q0;
+    ws_dd kap, b, hk, q0, Q;
+    double rP, db;
     if (!ws_orbit_dd_ready(o))
         return 0;
     kap = ws_dd_add(ws_dd_make(o->l, 0.0), ws_dd_div(ws_dd_mul_d(d->h2, o->k), d->B));
     b = ws_dd_div(ws_dd_sub(d->cA, kap), d->PA);
     hk = ws_two_prod(o->h, o->k);
     q0 = ws_dd_div(ws_dd_sub(d->B, ws_dd_mul(hk, hk)), ws_dd_mul(d->B, d->B));
-    *bA = b.hi + b.lo;
-    *QA = ws_dd_sub(ws_dd_mul(b, b), q0).hi;
-    return 1;
+    Q = ws_dd_sub(ws_dd_mul(b, b), q0);
+    rP = WS_SLOPE_DD * (d->cA.hi * d->cA.hi + d->h2.hi * d->sA2.hi) / d->PA2.hi;
+    db = WS_SLOPE_DD * (fabs(d->cA.hi) + fabs(kap.hi)) / d->PA.hi + rP * fabs(b.hi);
+    sc->bA = b.hi + b.lo;
+    sc->dbA = db + 2.3e-16 * fabs(sc->bA);
+    sc->QA = Q.hi;
+    sc->dQA = WS_SLOPE_DD * (b.hi * b.hi + (d->B.hi + hk.hi * hk.hi) / (d->B.hi * d->B.hi))
+              + 2.0 * fabs(b.hi) * db + 2.3e-16 * fabs(Q.hi);
+    return ws_finite(sc->dQA) && ws_finite(sc->dbA);
 }
 
 /* A node's E and beta from the orbit's constants instead of its own values
@@ -86,21 +105,22 @@ static int ws_slope_orbit(const ws_orbit *o, double *bA, double *QA)
  * smaller): beta_r = beta_A + (l/h) atan(h (P_r - P(A))/(h^2 + P_r P(A))),
  * Q_r = Q_A + (beta_r - beta_A)(beta_r + beta_A) and E_r =
  * (P_r^2 + h^2) Q_r + C2 P_r^2 + C1 P_r beta_r + C0, in double with an
- * error of a few ulp of those terms (beta_A and Q_A rounded once, P_r and
+ * error of a few ulp of those terms, and those of beta_A and Q_A (P_r and
  * P(A) within a few ulp). */
-static void ws_slope_node_dd(const ws_orbit *o, const ws_node *nd, double bA, double QA, double C2,
-                             double C1, double C0, ws_slope_node *s)
+static void ws_slope_node_dd(const ws_orbit *o, const ws_node *nd, const ws_slope_consts *sc,
+                             double C2, double C1, double C0, ws_slope_node *s)
 {
-    double P = nd->P, db = o->l / o->h * atan(o->h * (P - o->PA) / (o->h2 + P * o->PA));
-    double Q = QA + db * (bA + db + bA), H = P * P + o->h2;
+    double P = nd->P, bA = sc->bA, db = o->l / o->h * atan(o->h * (P - o->PA) / (o->h2 + P * o->PA));
+    double Q = sc->QA + db * (bA + db + bA), H = P * P + o->h2;
     s->P = P;
     s->beta = bA + db;
-    /* beta_A rounded once, the atan term within a few ulp and through
-     * P(A) (within a few ulp; d/dP(A) of it is -l/(h^2 + P(A)^2)) */
-    s->dbeta = WS_SLOPE_SLACK * (fabs(bA) + fabs(db) + o->l * o->PA / (o->h2 + o->PA * o->PA));
+    /* beta_A's error, the atan term within a few ulp and through P(A)
+     * (within a few ulp; d/dP(A) of it is -l/(h^2 + P(A)^2)) */
+    s->dbeta = sc->dbA + WS_SLOPE_SLACK * (fabs(db) + o->l * o->PA / (o->h2 + o->PA * o->PA));
     s->E = H * Q + C2 * P * P + C1 * P * s->beta + C0;
-    s->dE = WS_SLOPE_SLACK * (H * (fabs(QA) + fabs(db) * (2.0 * fabs(bA) + fabs(db))) + fabs(C2) * P * P
-                              + C1 * P * fabs(s->beta) + fabs(C0));
+    s->dE = H * (sc->dQA + 2.0 * fabs(db) * sc->dbA) + C1 * P * s->dbeta
+            + WS_SLOPE_SLACK * (H * (fabs(sc->QA) + fabs(db) * (2.0 * fabs(bA) + fabs(db))) + fabs(C2) * P * P
+                                + C1 * P * fabs(s->beta) + fabs(C0));
     s->X = s->dX = s->Y = 0.0; /* not used */
 }
 
@@ -251,11 +271,11 @@ int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, doub
         }
         /* E and beta at the ends from the orbit's constants */
         if (sc->state < 0)
-            sc->state = ws_slope_orbit(o, &sc->bA, &sc->QA);
+            sc->state = ws_slope_orbit(o, sc);
         if (!sc->state)
             continue;
-        ws_slope_node_dd(o, a, sc->bA, sc->QA, C2, C1, C0, &sa);
-        ws_slope_node_dd(o, b, sc->bA, sc->QA, C2, C1, C0, &sb);
+        ws_slope_node_dd(o, a, sc, C2, C1, C0, &sa);
+        ws_slope_node_dd(o, b, sc, C2, C1, C0, &sb);
         if (ws_slope_from(o, &sa, &sb, &sa, 1.0, C2, C1, C0)
             || ws_slope_from(o, &sa, &sb, &sb, -1.0, C2, C1, C0))
             bits |= which;
