@@ -262,8 +262,7 @@ static void ws_cover_add(const ws_orbit *o, ws_cover *c, double eps, const ws_no
 /* True when the cover proves the margins positive on [a, b]: both margins
  * on every interval of the cover that meets it, by its box or, where that
  * is too coarse (next to a small margin), by the bound of the second order
- * along the orbit (ws_margins_slope; the margins at both points were
- * evaluated >= 0). */
+ * along the orbit (ws_margins_slope). */
 static int ws_cover_proves(const ws_orbit *o, ws_cover *c, double a, double b)
 {
     int i;

@@ -1,8 +1,8 @@
 /* period_slope.c - a bound of the second order for the apex and
  * base-circle margins between two points of an orbit (ws_margins_slope),
  * from the first integral: along the orbit the sign of each margin is a
- * closed-form function of P = cos psi W alone, whose slope at an evaluated
- * point and the variation of that slope over the interval decide it.  Used
+ * closed-form function of P = cos psi W alone, bounded from an evaluated
+ * point by its value, slope and a lower bound of its curvature.  Used
  * by period_margins.c's minimiser where the first-order box bound cannot
  * prove a short interval beside a small margin. */
 #include "internal.h"
@@ -143,9 +143,9 @@ static void ws_interval_mul(double a0, double a1, double b0, double b1, double *
 }
 
 /*
- * True when E (below) is proven positive on the interval [Pa, Pb] from its
- * end r (sgn = 1: r = a, the smaller P; -1: r = b), by Taylor's theorem at
- * P_r: with tau = |P - P_r| in [0, Pb - Pa],
+ * True when E (ws_margins_slope) is proven positive on the interval
+ * [Pa, Pb] from its end r (sgn = 1: r = a, the smaller P; -1: r = b), by
+ * Taylor's theorem at P_r: with tau = |P - P_r| in [0, Pb - Pa],
  *   E(P) >= E_r + s1 tau + c tau^2/2,  s1 = sgn E'(P_r) (less its error),
  *   c <= E'' on the interval,
  * where, from E = H Q(beta) + C2 P^2 + C1 P beta + C0 (H = P^2 + h^2,
@@ -155,11 +155,10 @@ static void ws_interval_mul(double a0, double a1, double b0, double b1, double *
  * Q_r = (E_r - C2 P_r^2 - C1 P_r beta_r - C0)/H_r and, on the interval,
  * beta - beta_r between 0 and (P - P_r) l/(h^2 + Pa^2) (the atan term of
  * beta, exactly: it does not carry beta_r's error), Q = Q_r +
- * (beta - beta_r)(beta + beta_r).  Either E increases from r all over the
- * interval (s1 > 0 and s1 + c (Pb - Pa)/2 > 0: then E > E_r, and the
- * margin at r was evaluated >= 0) or the lower bound's minimum over tau is
- * positive outright (E_r beyond its error).  The loss is that of c's
- * interval over the interval's width, times tau^2: of the third order.
+ * (beta - beta_r)(beta + beta_r).  E is positive on the interval when the
+ * smallest of E_r - dE_r + s1 tau + c tau^2/2 over tau is (beyond the
+ * rounding of the bound itself).  The loss is that of c's interval over
+ * the interval's width, times tau^2: of the third order.
  */
 static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slope_node *b,
                          const ws_slope_node *r, double sgn, double C2, double C1, double C0)
@@ -190,10 +189,7 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
     lo += C1 * l * u0;
     cabs += (2.0 * l * l + C1 * l) / Ha + C1 * l * (fabs(u0) + fabs(u1)) + 2.0 * fabs(C2);
     c = lo + 2.0 * C2 - WS_SLOPE_SLACK * cabs;
-    /* E increases from r over the whole interval: E > E_r >= 0 */
-    if (s1 > 0.0 && s1 + 0.5 * c * dP > WS_SLOPE_SLACK * (fabs(s1) + 0.5 * cabs * dP))
-        return 1;
-    /* else the smallest of E_r - dE_r + s1 tau + c tau^2/2 over [0, dP] */
+    /* the smallest of E_r - dE_r + s1 tau + c tau^2/2 over [0, dP] */
     fend = r->E - r->dE + s1 * dP + 0.5 * c * dP * dP;
     fmin = r->E - r->dE < fend ? r->E - r->dE : fend;
     if (c > 0.0 && s1 < 0.0) {
@@ -206,9 +202,8 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
 
 /*
  * Bits of the margins (1: base, 2: apex) proven positive on the orbit
- * between the nodes a and b (a the smaller eps, so the smaller P), given
- * that both margins are >= 0 at a and b (they were evaluated there), for
- * k > 0 and l >= 0; tn = ws_margins_terms(o), the terms of n(cos A); sc
+ * between the nodes a and b (a the smaller eps, so the smaller P), ends
+ * included, for k > 0 and l >= 0; tn = ws_margins_terms(o), the terms of n(cos A); sc
  * caches the orbit's constants (state -1 on the first call for an orbit).
  * Along the orbit, with c = cos psi, u = cos theta and
  * P^2 = B c^2 - h^2 (B = 1 + h^2), the first integral I(psi, theta) =
@@ -230,14 +225,14 @@ static int ws_slope_from(const ws_orbit *o, const ws_slope_node *a, const ws_slo
  * taken from the node r (beta_r = k P_r/B - X_apex/P_r), not from the
  * turning point: Q_r = (E_r - ...)/(P_r^2 + h^2) then carries no
  * cancellation of beta^2 against (B - h^2 k^2)/B^2, and the bound is as
- * accurate as the node.  If E increases away from an end r over the whole
- * interval (ws_slope_from: the slope of E at r and a lower bound of its
- * second derivative over the interval, by Taylor's theorem; the bound loses
- * at the third order in the interval's width, where ws_margins_box loses at
- * the first), then E > E_r >= 0 there: the margin is positive; or E_r is
- * positive beyond its error and E cannot fall below zero.  Next to an end
- * where the margin is within rounding of zero but its slope is not, this
- * proves an interval as wide as the slope's own scale allows.  Where the
+ * accurate as the node.  From an end r, E >= E_r + E'(P_r)(P - P_r) +
+ * min E'' (P - P_r)^2/2 (ws_slope_from: Taylor's theorem, with E_r, E'(P_r)
+ * and a lower bound of E'' over the interval, each less its error; the
+ * bound loses at the third order in the interval's width, where
+ * ws_margins_box loses at the first): where that is positive over the
+ * interval, so is the margin.  Next to an end where the margin is small
+ * (E_r resolved, but below what the box can see across the interval), this
+ * proves an interval as wide as E's slope and curvature allow.  Where the
  * node's values do not resolve E (next to the separatrix with l ~ 1e-16,
  * E ~ 1e-17 of X^2), E and beta at the ends are taken from the orbit's
  * constants in double-double instead (ws_slope_node_dd).

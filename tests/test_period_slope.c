@@ -11,9 +11,9 @@
  * one end at a sample of the first trapezoidal sum (pi/16, pi/8, ...), at a
  * random point, at the top or in the turning point's dip (pi/16 4^-j), and widths 0.15 (0.618^j), j = 0..35 (the
  * minimiser's golden-section brackets), on either side.  Where the margins
- * at both ends are >= 0 (the minimiser's precondition: it stops at a
- * negative one) and the bound proves a margin, that margin is evaluated at
- * 96 points inside (64 evenly spaced, 16 geometric towards each end):
+ * at both ends are >= 0 (as in the minimiser, which stops at a negative
+ * one) and the bound proves a margin, that margin is evaluated at 96 points
+ * inside (64 evenly spaced, 16 geometric towards each end):
  *   - where both margins are proven (all the minimiser uses), the smallest
  *     margin of ws_orbit_point (decided in double-double within rounding of
  *     zero) must be >= 0 at every point;
