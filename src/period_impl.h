@@ -13,6 +13,8 @@
  *                     double cannot decide, double-double
  *   period_margins.c  the physical-orbit predicate (the margins' minimum
  *                     along the orbit) that defines A_max
+ *   period_slope.c    a bound of the second order for the margins between
+ *                     two orbit points (the minimiser's early exit)
  *   period_quad.c     the quadrature rules: trapezoidal, sinh-mapped
  *                     adaptive Gauss-Kronrod
  *   period_sens.c     the partials of the integrand in dual arithmetic and
@@ -121,6 +123,7 @@ int ws_trap_needs16(const ws_samples *smp);
 int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd);
 int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *margin,
                    ws_node *nd);
+int ws_orbit_dd_ready(const ws_orbit *o);
 /* The Gauss-Legendre rule of the integral form of 1 - cos theta: m panels
  * of 2 npt nodes, the npt nonnegative nodes x and their weights wt. */
 typedef struct ws_gl_rule {
@@ -136,8 +139,18 @@ int ws_orbit_integrand(const ws_orbit *o, double eps, double *f, double *margin,
 
 /* period_margins.c */
 double ws_orbit_layer(const ws_orbit *o);
+double ws_margins_terms(const ws_orbit *o);
 int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *dd,
                       ws_samples *smp, int quad);
+
+/* period_slope.c: the orbit's constants beta_A, Q_A of the bound (state
+ * -1: not yet computed, 0: not available, 1: computed) */
+typedef struct ws_slope_consts {
+    int state;
+    double bA, dbA, QA, dQA; /* with bounds of their errors */
+} ws_slope_consts;
+int ws_margins_slope(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn, int need,
+                     ws_slope_consts *sc);
 
 /* period_sens.c */
 int ws_quad_integrand_at(const ws_orbit *o, double ce, double se, double sh2, double f[WS_NV]);

@@ -76,9 +76,11 @@ static int ws_margin_at(const ws_orbit *o, double eps, double *m, ws_node *nd)
  * each bounded below on the box term by term (cos psi, P decrease and
  * 1 - cos psi, sin^2 psi increase with psi;
  * F, sin theta increase with theta; k > 0) and n(c) = k c^2 - c + l (convex)
- * by its smallest value on [cos psi_a, cos psi_b].
+ * by its smallest value on [cos psi_a, cos psi_b].  Bits of the margins
+ * proven: 1 the base margin, 2 the apex margin (set when l = 0: no apex
+ * margin).
  */
-static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn)
+static int ws_margins_box_bits(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn)
 {
     /* every term times h > 0 (no division on the common path) */
     double Fhi = b->F * (1.0 + WS_BOX_SLACK), Flo = a->F * (1.0 - WS_BOX_SLACK);
@@ -89,10 +91,9 @@ static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b,
     double nb = o->h * ((((1.0 - o->l) - a->up) - b->cp * Fhi) - kh2s) - sig;
     double tb = o->h * (fabs(1.0 - o->l) + a->up + b->cp * Fhi + kh2s) + sig;
     double nmin, na, ta;
-    if (!(nb > WS_BOX_SLACK * tb))
-        return 0;
+    int bits = nb > WS_BOX_SLACK * tb ? 1 : 0;
     if (!o->apex)
-        return 1;
+        return bits | 2;
     nmin = a->n < b->n ? a->n : b->n;
     if (o->k * a->cp < 0.5 && o->k * b->cp > 0.5) { /* the vertex c = 1/(2k) of n inside */
         nmin = o->l - 0.25 / o->k;
@@ -100,13 +101,19 @@ static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b,
     }
     na = o->h * (nmin + a->cp * Flo) - sig;
     ta = o->h * (tn + a->cp * a->F) + sig;
-    return na > WS_BOX_SLACK * ta;
+    return na > WS_BOX_SLACK * ta ? bits | 2 : bits;
+}
+
+/* True when ws_margins_box_bits proves both margins. */
+static int ws_margins_box(const ws_orbit *o, const ws_node *a, const ws_node *b, double tn)
+{
+    return ws_margins_box_bits(o, a, b, tn) == 3;
 }
 
 /* The terms of n(cos psi) at psi = A, the largest on the orbit (as
  * ws_n_of_u forms it; every node's n is n(cos A) plus a product, or formed
- * the same way): its rounding is below a few ulp of them (ws_margins_box). */
-static double ws_box_terms(const ws_orbit *o)
+ * the same way): its rounding is below a few ulp of them (ws_margins_box, ws_margins_slope). */
+double ws_margins_terms(const ws_orbit *o)
 {
     return o->uA <= 0.5 ? o->kl + o->uA * (fabs(1.0 - 2.0 * o->k) + o->k * o->uA)
                         : o->k + 1.0 + fabs(o->l);
@@ -125,7 +132,7 @@ static double ws_box_terms(const ws_orbit *o)
 static int ws_margins_bounded(const ws_orbit *o, const ws_node *nd, int n, int *proven)
 {
     int s, all = 1;
-    double tn = ws_box_terms(o);
+    double tn = ws_margins_terms(o);
     for (s = 0; s < n; s++)
         proven[s] = 0;
     if (!(o->k > 0.0))
@@ -144,7 +151,7 @@ static int ws_margins_bounded(const ws_orbit *o, const ws_node *nd, int n, int *
 static int ws_interval_proven(const ws_orbit *o, int proven[WS_NSAMPLE], const ws_node *nd2, int s)
 {
     if (proven[s] == 0 && nd2) {
-        double tn = ws_box_terms(o);
+        double tn = ws_margins_terms(o);
         const ws_node *h = nd2 + (size_t)2 * (size_t)s; /* the interval's first node */
         proven[s] = ws_margins_box(o, &h[0], &h[1], tn) && ws_margins_box(o, &h[1], &h[2], tn) ? 1 : -1;
     }
@@ -191,21 +198,25 @@ static int ws_margins_sampled(const ws_orbit *o, const ws_node nd[WS_NSAMPLE + 1
 #define WS_COVER_MAX 24
 
 /* The points evaluated by ws_min_margin (and the ends of its interval), in
- * increasing eps, with their nodes, and whether ws_margins_box proves the
- * margins positive between each point and the next (boxok = 0: the box is
- * not valid, for k <= 0). */
+ * increasing eps, with their nodes; between each point and the next, the
+ * margins proven positive (bits[i]: 1 base, 2 apex, by ws_margins_box, and
+ * where the bracket needs it by ws_margins_slope, tried once: slope[i]);
+ * boxok = 0: no bound is valid (k <= 0).  sc: the orbit's constants of
+ * ws_margins_slope, computed once. */
 typedef struct ws_cover {
     double eps[WS_COVER_MAX];
     ws_node nd[WS_COVER_MAX];
-    int proven[WS_COVER_MAX];
+    int bits[WS_COVER_MAX], slope[WS_COVER_MAX];
     int n, boxok;
     double tn;
+    ws_slope_consts sc;
 } ws_cover;
 
 /* The box between points i and i + 1 of the cover. */
 static void ws_cover_box(const ws_orbit *o, ws_cover *c, int i)
 {
-    c->proven[i] = c->boxok && ws_margins_box(o, &c->nd[i], &c->nd[i + 1], c->tn);
+    c->bits[i] = c->boxok ? ws_margins_box_bits(o, &c->nd[i], &c->nd[i + 1], c->tn) : 0;
+    c->slope[i] = 0;
 }
 
 /* The cover of [a, b] by the ends' nodes na, nb. */
@@ -213,7 +224,8 @@ static void ws_cover_init(const ws_orbit *o, ws_cover *c, double a, const ws_nod
                           const ws_node *nb)
 {
     c->boxok = o->k > 0.0;
-    c->tn = ws_box_terms(o);
+    c->tn = ws_margins_terms(o);
+    c->sc.state = -1;
     c->n = 2;
     c->eps[0] = a;
     c->nd[0] = *na;
@@ -237,7 +249,8 @@ static void ws_cover_add(const ws_orbit *o, ws_cover *c, double eps, const ws_no
     for (t = c->n; t > i; t--) {
         c->eps[t] = c->eps[t - 1];
         c->nd[t] = c->nd[t - 1];
-        c->proven[t] = c->proven[t - 1];
+        c->bits[t] = c->bits[t - 1];
+        c->slope[t] = c->slope[t - 1];
     }
     c->n++;
     c->eps[i] = eps;
@@ -246,16 +259,25 @@ static void ws_cover_add(const ws_orbit *o, ws_cover *c, double eps, const ws_no
     ws_cover_box(o, c, i);
 }
 
-/* True when the cover's boxes prove the margins positive on [a, b]: every
- * interval of the cover that meets it is proven. */
-static int ws_cover_proves(const ws_cover *c, double a, double b)
+/* True when the cover proves the margins positive on [a, b]: both margins
+ * on every interval of the cover that meets it, by its box or, where that
+ * is too coarse (next to a small margin), by the bound of the second order
+ * along the orbit (ws_margins_slope). */
+static int ws_cover_proves(const ws_orbit *o, ws_cover *c, double a, double b)
 {
     int i;
     if (!c->boxok)
         return 0;
-    for (i = 0; i + 1 < c->n; i++)
-        if (c->eps[i + 1] >= a && c->eps[i] <= b && !c->proven[i])
+    for (i = 0; i + 1 < c->n; i++) {
+        if (!(c->eps[i + 1] >= a && c->eps[i] <= b) || c->bits[i] == 3)
+            continue;
+        if (!c->slope[i]) {
+            c->bits[i] |= ws_margins_slope(o, &c->nd[i], &c->nd[i + 1], c->tn, 3 & ~c->bits[i], &c->sc);
+            c->slope[i] = 1;
+        }
+        if (c->bits[i] != 3)
             return 0;
+    }
     return 1;
 }
 
@@ -351,7 +373,7 @@ static int ws_min_margin(const ws_orbit *o, double a, const ws_node *na, double 
                 fv = fu;
             }
         }
-        if (ws_cover_proves(&cov, a, b))
+        if (ws_cover_proves(o, &cov, a, b))
             return WHEELSET_OK;
     }
     return WHEELSET_OK;
