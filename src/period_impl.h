@@ -71,6 +71,7 @@ typedef struct ws_orbit {
 typedef struct ws_orbit_dd {
     int ready;
     ws_dd h2, B, e, sA, uA, cA, sA2, PA2, PA, WA;
+    ws_dd cAWA, cA2WA; /* cos A W(A), cos^2 A W(A) */
     int logs;
     double logPA, logh;
 } ws_orbit_dd;
