@@ -25,7 +25,12 @@
 
 /* For the rare paths of a hot function (the double-double fallbacks of the
  * period's orbit point), kept out of line so that the common path's values
- * stay in registers. */
+ * stay in registers.  gcc inlines a static function called once whatever
+ * its size, and a call left inside the common path then spills its live
+ * doubles (no xmm register survives a call): each such change has cost the
+ * exact period 10-20% (docs/PERFORMANCE.md, "The orbit point in
+ * registers"); `objdump -d` of period_orbit.o shows what ws_orbit_point
+ * calls. */
 #if defined(__GNUC__)
 #define WS_NOINLINE static __attribute__((noinline))
 #else

@@ -278,7 +278,7 @@ void ws_gl_offsets(const ws_gl_rule *rule, double pw, double g[16], double gm[16
  * 1 - c = (1 - cos psi) + (P(psi)^2 - P^2)/(B (cos psi + c)).  dPp =
  * P(psi) - P(A), up = 1 - cos psi, L and its rule (ws_orbit_gl_panels) are given.
  */
-static double ws_orbit_F_integral(const ws_orbit *o, double W, double cp, double up, double dPp,
+WS_NOINLINE double ws_orbit_F_integral(const ws_orbit *o, double W, double cp, double up, double dPp,
                                   double L, const ws_gl_rule *rule)
 {
     double Pp = o->PA + dPp, pw, sum = 0.0, g[16], gm[16], E[64], M[64];
@@ -400,7 +400,7 @@ WS_NOINLINE double ws_orbit_beta_dd(const ws_orbit *o, double x)
  * 1 - l, 1 - 2k and h^2 exactly, q - atan q by ws_dd_x_minus_atan.
  * Returns 0 (the double values stand) only outside tangency.
  */
-static int ws_margins_dd(const ws_orbit *o, double psi, double *mA, double *mB)
+WS_NOINLINE int ws_margins_dd(const ws_orbit *o, double psi, double *mA, double *mB)
 {
     ws_orbit_dd *d = o->dd;
     ws_dd one = ws_dd_make(1.0, 0.0), sp, up, cp, sig, P2, P, W, Sp, PP;
