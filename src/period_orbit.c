@@ -334,23 +334,26 @@ int ws_orbit_dd_ready(const ws_orbit *o)
 
 /*
  * The bracket beta = (k - 1 + l) a + l (b - a) + (a - c) of ws_orbit_point in
- * double-double, from the point's sin psi, cos psi, 1 - cos psi, W,
- * Sp = P + P(A) and PP = P P(A) (the formulas of ws_orbit_point, with
- * b - a = a B (sin^2 psi P(A)^2 + sin^2 A)/((1 + PP)(h^2 + PP)) and cos A W(A),
- * cos^2 A W(A) from ws_orbit_dd_ready): shared by ws_orbit_beta_dd and
- * ws_margins_dd.
+ * double-double, from the point's sin psi, cos psi, 1 - cos psi, P,
+ * Sp = P + P(A) and PP = P P(A): the formulas of ws_orbit_point with
+ * W = P/cos psi substituted, a = P/(cos psi Sp PP),
+ * b - a = a B (sin^2 psi P(A)^2 + sin^2 A)/((1 + PP)(h^2 + PP)),
+ * a - c = -(P (1 - cos A) + cos A W(A) (1 - cos psi))
+ *         /(cos psi cos^2 A W(A) Sp (P + cos psi W(A))),
+ * so no W and no division by cos psi alone (cos A W(A), cos^2 A W(A) from
+ * ws_orbit_dd_ready); shared by ws_orbit_beta_dd and ws_margins_dd.
  */
-static ws_dd ws_orbit_bracket_dd(const ws_orbit *o, ws_dd sp, ws_dd cp, ws_dd up, ws_dd W, ws_dd Sp,
+static ws_dd ws_orbit_bracket_dd(const ws_orbit *o, ws_dd sp, ws_dd cp, ws_dd up, ws_dd P, ws_dd Sp,
                                  ws_dd PP)
 {
     const ws_orbit_dd *d = o->dd;
     ws_dd one = ws_dd_make(1.0, 0.0), a, bma, amc;
-    a = ws_dd_div(W, ws_dd_mul(Sp, PP));
+    a = ws_dd_div(P, ws_dd_mul(ws_dd_mul(cp, Sp), PP));
     bma = ws_dd_div(ws_dd_mul(a, ws_dd_mul(d->B, ws_dd_add_sloppy(ws_dd_mul(ws_dd_mul(sp, sp), d->PA2), d->sA2))),
                     ws_dd_mul(ws_dd_add_sloppy(one, PP), ws_dd_add_sloppy(d->h2, PP)));
-    amc = ws_dd_neg(ws_dd_div(ws_dd_add_sloppy(ws_dd_mul(ws_dd_mul(cp, W), d->uA), ws_dd_mul(d->cAWA, up)),
-                              ws_dd_mul(ws_dd_mul(ws_dd_mul(cp, cp), d->cA2WA),
-                                        ws_dd_mul(Sp, ws_dd_add_sloppy(W, d->WA)))));
+    amc = ws_dd_neg(ws_dd_div(ws_dd_add_sloppy(ws_dd_mul(P, d->uA), ws_dd_mul(d->cAWA, up)),
+                              ws_dd_mul(ws_dd_mul(cp, d->cA2WA),
+                                        ws_dd_mul(Sp, ws_dd_add_sloppy(P, ws_dd_mul(cp, d->WA))))));
     return ws_dd_add(ws_dd_add(ws_dd_mul(d->e, a), ws_dd_mul_d(bma, o->l)), amc);
 }
 
@@ -371,7 +374,7 @@ static ws_dd ws_orbit_bracket_dd(const ws_orbit *o, ws_dd sp, ws_dd cp, ws_dd up
 WS_NOINLINE double ws_orbit_beta_dd(const ws_orbit *o, double x)
 {
     const ws_orbit_dd *d = o->dd;
-    ws_dd one = ws_dd_make(1.0, 0.0), s2x, u2x, c2x, sp, cp, up, sig, P2, P, W, Sp, PP;
+    ws_dd one = ws_dd_make(1.0, 0.0), s2x, u2x, c2x, sp, cp, up, sig, P2, P, Sp, PP;
     ws_dd_sin_omc_tab(2.0 * x, &s2x, &u2x);
     c2x = ws_dd_sub(one, u2x);
     sp = ws_dd_sub(ws_dd_mul(d->sA, c2x), ws_dd_mul(d->cA, s2x));
@@ -380,10 +383,9 @@ WS_NOINLINE double ws_orbit_beta_dd(const ws_orbit *o, double x)
     sig = ws_dd_mul(s2x, ws_dd_add_sloppy(ws_dd_mul(d->sA, cp), ws_dd_mul(d->cA, sp)));
     P2 = ws_dd_add_sloppy(d->PA2, ws_dd_mul(d->B, sig));
     P = ws_dd_sqrt(P2);
-    W = ws_dd_div(P, cp);
     Sp = ws_dd_add_sloppy(P, d->PA);
     PP = ws_dd_mul(P, d->PA);
-    return ws_orbit_bracket_dd(o, sp, cp, up, W, Sp, PP).hi;
+    return ws_orbit_bracket_dd(o, sp, cp, up, P, Sp, PP).hi;
 }
 
 /*
@@ -420,7 +422,7 @@ WS_NOINLINE int ws_margins_dd(const ws_orbit *o, double psi, double *mA, double 
     W = ws_dd_div(P, cp);
     Sp = ws_dd_add_sloppy(P, d->PA);
     PP = ws_dd_mul(P, d->PA);
-    beta = ws_orbit_bracket_dd(o, sp, cp, up, W, Sp, PP);
+    beta = ws_orbit_bracket_dd(o, sp, cp, up, P, Sp, PP);
     q = ws_dd_div(ws_dd_mul_d(ws_dd_div(ws_dd_mul(d->B, sig), Sp), o->h), ws_dd_add_sloppy(d->h2, PP));
     F = ws_dd_add(ws_dd_mul(ws_dd_mul(sig, d->h2), beta),
                   ws_dd_mul(ws_dd_div_d(ws_dd_mul_d(W, o->l), o->h), ws_dd_x_minus_atan(q)));
