@@ -12,19 +12,16 @@ Writes tests/reference/dd_atan_ref.h.
     python3 tests/reference/gen_dd_atan_ref.py > tests/reference/dd_atan_ref.h
 """
 import math
+import os
 import random
+import sys
 
 import mpmath as mp
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from gen_dd_trig_ref import triple  # noqa: E402  (a value as hi + mid + lo)
+
 mp.mp.dps = 250
-
-
-def triple(v):
-    hi = float(v)
-    r = v - mp.mpf(hi)
-    mid = float(r)
-    lo = float(r - mp.mpf(mid))
-    return hi, mid, lo
 
 
 def main():

@@ -46,4 +46,5 @@ def main():
     print("};")
 
 
-main()
+if __name__ == "__main__":
+    main()
