@@ -52,7 +52,7 @@ done
 # file-scope names of one file's code CODE: "name LABEL"
 file_names() {
     awk -v file="$1" '
-        /^(static|WS_ALWAYS_INLINE)[ \t]/ {
+        /^(static|WS_ALWAYS_INLINE|WS_NOINLINE)[ \t]/ {
             d = $0
             while (d !~ /[(\[=;{]/ && (getline l) > 0) d = d " " l
             sub(/[(\[=;{].*/, "", d)
@@ -150,7 +150,7 @@ fi
                         if (l ~ /^[ \t]*#[ \t]*include[ \t]*"wheelset\.h"/) continue
                         # internal functions shared by several files become
                         # static: their later definitions inherit the linkage
-                        if (l ~ /^[A-Za-z_]/ && l !~ /^(static|typedef|struct|union|enum|extern|WS_ALWAYS_INLINE)[ \t]/ &&
+                        if (l ~ /^[A-Za-z_]/ && l !~ /^(static|typedef|struct|union|enum|extern|WS_ALWAYS_INLINE|WS_NOINLINE)[ \t]/ &&
                             l ~ /(^|[^A-Za-z0-9_])ws_[A-Za-z0-9_]*[ \t]*\(/)
                             l = "static " l
                         print l

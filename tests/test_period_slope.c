@@ -27,6 +27,10 @@
  * models of FINDINGS F14 where the box bound could not, and a count over the
  * draws is printed.
  */
+/* Calls the library's internal functions (src/period_impl.h), which the
+ * amalgamation makes static: tests/packaging/amalgamation.sh skips it. */
+#define WS_WHITE_BOX 1
+
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

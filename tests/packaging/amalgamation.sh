@@ -46,14 +46,21 @@ elif sh tests/ensure-cmocka.sh "$CC" >/dev/null 2>&1; then
     done
     np=0
     sh scripts/documented-codes.sh --header include/wheelset.h > "$work/documented_codes.h" || exit 1
+    nw=0
     for t in tests/test_*.c; do
         b=$(basename "$t" .c)
+        # white-box tests call the library's internal functions, which the
+        # amalgamation makes static: they run on libwheelset.a only
+        if grep -q '^#define WS_WHITE_BOX' "$t"; then
+            nw=$((nw + 1))
+            continue
+        fi
         "$CC" -std=c99 -O2 -g -ffp-contract=off -I"$dir" -Itests -I"$work" "$t" "$work"/oracle_*.o "$work/wheelset.o" \
             -lcmocka -lm -pthread -o "$work/$b"
         "$work/$b" > "$work/$b.log" 2>&1 || { cat "$work/$b.log"; echo "check-amalgamation: FAILED: $b on the amalgamation" >&2; exit 1; }
         np=$((np + 1))
     done
-    suite="; the $np test programs pass on it"
+    suite="; the $np test programs pass on it ($nw white-box test programs, which call internal functions, run on libwheelset.a only)"
 else
     suite="; cmocka missing: the test suite was not run on it"
 fi
