@@ -318,8 +318,8 @@ static inline void ws_dd_sin_omc_tab(double x, ws_dd *s, ws_dd *u)
     S = ws_dd_make(tab[j][0], tab[j][1]);
     U = ws_dd_make(tab[j][2], tab[j][3]);
     C = ws_dd_sub(ws_dd_make(1.0, 0.0), U);
+    *u = ws_dd_add(U, ws_dd_add(ws_dd_mul(C, ur), ws_dd_mul(S, sr)));
     S = ws_dd_add(S, ws_dd_sub(ws_dd_mul(C, sr), ws_dd_mul(S, ur)));
-    *u = ws_dd_add(U, ws_dd_add(ws_dd_mul(C, ur), ws_dd_mul(ws_dd_make(tab[j][0], tab[j][1]), sr)));
     *s = x < 0.0 ? ws_dd_neg(S) : S;
 }
 /* x - atan x for a double-double x: for |x| < 1/8 as x^3 (1/3 - x^2/5 +

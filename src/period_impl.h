@@ -56,7 +56,8 @@ typedef struct ws_orbit {
     double kl;            /* k - 1 + l (ws_kl) */
     double A, cA, sA, uA; /* cos A, sin A, 1 - cos A */
     double P2A, PA, WA;   /* P(A)^2 = cos^2 A - h^2 sin^2 A, P(A) = cos A W(A), W(A) */
-    double cA2WA, ih;     /* cos^2 A W(A), 1/h: the orbit points' constant factors */
+    double sA2, cAWA, cA2WA, ih; /* sin^2 A, cos A W(A), cos^2 A W(A), 1/h: the
+                                  * orbit points' constant factors */
     double nA;            /* n(cos A) = cos^2 A (k - G(A, 0)), > 0 below the saddle */
     int apex;             /* 0 when l = 0: the apex curve is the separatrix */
     int tangent;          /* h tan A > 0.999: P(A)^2 from double-double, base

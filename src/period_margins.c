@@ -287,9 +287,10 @@ static int ws_cover_proves(const ws_orbit *o, ws_cover *c, double a, double b)
  * apex/base margin of the orbit for eps in [a, b] (na, nb: the nodes at the
  * ends): EDOMAIN as soon as a margin is negative, OK when the minimum is
  * located to WS_MIN_TOL relative (the margin is then known to ~WS_MIN_TOL^2
- * of its curvature) and is >= 0, or earlier when the boxes between the
- * points evaluated so far (ws_cover, by ws_margins_box) prove the margins
- * positive on the current bracket: the rest of the search evaluates only
+ * of its curvature) and is >= 0, or earlier when the bounds between the
+ * points evaluated so far (ws_cover: ws_margins_box, and ws_margins_slope
+ * where the box is too coarse) prove the margins positive on the current
+ * bracket: the rest of the search evaluates only
  * inside it, within their rounding of those positive bounds, so it could
  * not fail (the predicate's value is that of the full search).  At most
  * WS_MIN_ITER evaluations; near A_max, where the binding minimum is within
@@ -562,7 +563,7 @@ int ws_orbit_physical(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_d
     /* the turning point (A, 0) */
     nd[0].cp = o->cA;
     nd[0].up = o->uA;
-    nd[0].sp2 = o->sA * o->sA;
+    nd[0].sp2 = o->sA2;
     nd[0].P = o->PA;
     nd[0].F = 0.0;
     nd[0].st = 0.0;

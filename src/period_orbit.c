@@ -156,6 +156,8 @@ int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *
         return WHEELSET_EDOMAIN;
     o->PA = sqrt(o->P2A);
     o->WA = o->PA / o->cA;
+    o->sA2 = o->sA * o->sA;
+    o->cAWA = o->cA * o->WA;
     o->cA2WA = o->cA * o->cA * o->WA;
     o->ih = 1.0 / o->h;
     o->nA = ws_n_of_u(o->k, o->kl, o->l, o->uA, o->cA);
@@ -499,8 +501,8 @@ int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *m
     rS = 1.0 / (Sp * PP);
     rH = 1.0 / (o->h2 + PP);
     a = W * rS;
-    bma = a * (o->B * (sp * sp * o->P2A + o->sA * o->sA) / (1.0 + PP)) * rH;
-    amc = -(cp * W * o->uA + o->cA * o->WA * up) * (icp * icp) / (o->cA2WA * Sp * Sw);
+    bma = a * (o->B * (sp * sp * o->P2A + o->sA2) / (1.0 + PP)) * rH;
+    amc = -(cp * W * o->uA + o->cAWA * up) * (icp * icp) / (o->cA2WA * Sp * Sw);
     a *= o->kl;
     bma *= o->l;
     beta = a + bma + amc;
