@@ -33,9 +33,13 @@
  * calls. */
 #if defined(__GNUC__)
 #define WS_NOINLINE static __attribute__((noinline))
+#define WS_NOINLINE_SHARED __attribute__((noinline))
 #else
 #define WS_NOINLINE static
+#define WS_NOINLINE_SHARED
 #endif
+/* WS_NOINLINE_SHARED: the same for such a path that a white-box test calls
+ * too (declared in an internal header; the amalgamation makes it static). */
 
 /* pi, for the formulas that need it (one definition for the amalgamation). */
 #define WS_PI 3.14159265358979323846

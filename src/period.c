@@ -87,8 +87,10 @@ static int ws_period_any(const wheelset_model *m, double A, double *VT)
  * (1 - l) substituted so that the bracket has no term larger than the
  * geometry makes it; where its terms still cancel by more than 32 ulp (near
  * the saddle, k and l near 1/2, near tangency) from the integral of the
- * linear ODE d cos(theta)/d psi = Z2 instead (ws_orbit_F_integral: positive
- * terms only).  G and k - G from n(c) = k c^2 - c + l formed directly (from
+ * linear ODE d cos(theta)/d psi = Z2 instead, positive terms only: in P
+ * with n(c) expanded about the tangency limit (ws_orbit_F_tangency) or the
+ * turning point (ws_orbit_F_turning), else the bracket in double-double or
+ * the integral in log P (ws_orbit_F_integral).  G and k - G from n(c) = k c^2 - c + l formed directly (from
  * n(cos A) near the saddle).  Every sine and cosine difference is formed
  * directly (sin(A + psi) = sin A cos psi + cos A sin psi, A - psi from
  * sin^2(eps/2), 1 - cos x = sin^2 x/(1 + cos x)); the node trigonometry of the

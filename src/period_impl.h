@@ -75,6 +75,15 @@ typedef struct ws_orbit_dd {
     ws_dd cAWA, cA2WA; /* cos A W(A), cos^2 A W(A) */
     int logs;
     double logPA, logh;
+    /* (c0s = 1: computed, 2: the tangency form does not apply) cos psi at
+     * the tangency limit c0 = h/sqrt(1 + h^2), n(c0) and 2 k c0 - 1, each
+     * from double-double (ws_orbit_F_tangency) */
+    int c0s;
+    double c0, n0, e2;
+    /* (eAs = 1: computed, 2: the turning-point form does not apply)
+     * 2 k cos A - 1, from double-double below 1/2 (ws_orbit_F_turning) */
+    int eAs;
+    double eA;
 } ws_orbit_dd;
 
 /* The orbit's parameters and turning point as duals. */
@@ -126,6 +135,13 @@ int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *
 int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *margin,
                    ws_node *nd);
 int ws_orbit_dd_ready(const ws_orbit *o);
+
+/* 1 - cos theta at an orbit point where the closed form's bracket cancels,
+ * as sums of positive terms in P (period_orbit.c): 1 with *F set, 0 where
+ * the form does not apply.  W = W(psi), Pp = P(psi), dPp = P(psi) - P(A),
+ * q = h dPp/(h^2 + P(psi) P(A)). */
+int ws_orbit_F_tangency(const ws_orbit *o, double W, double Pp, double dPp, double q, double *F);
+int ws_orbit_F_turning(const ws_orbit *o, double W, double Pp, double dPp, double *F);
 /* The Gauss-Legendre rule of the integral form of 1 - cos theta: m panels
  * of 2 npt nodes, the npt nonnegative nodes x and their weights wt. */
 typedef struct ws_gl_rule {

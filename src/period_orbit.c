@@ -1,8 +1,10 @@
 /* period_orbit.c - the orbit through (A, 0) on the first integral
  * (src/invariant.c): its turning point and closure (ws_orbit_setup),
- * 1 - cos theta at a point in closed form, in double-double where the
- * closed form cancels (ws_orbit_beta_dd) or as an integral of positive
- * terms beyond (ws_orbit_F_integral), the period integrand and the apex and
+ * 1 - cos theta at a point in closed form, where the closed form cancels
+ * as an integral of positive terms in P (ws_orbit_F_tangency,
+ * ws_orbit_F_turning), else in double-double (ws_orbit_beta_dd) or as an
+ * integral of positive terms in log P (ws_orbit_F_integral), the period
+ * integrand and the apex and
  * base-circle margins at a point (ws_orbit_point), and those margins in
  * double-double where they are within rounding of zero (ws_margins_dd).
  * Uses internal.h (the state's trigonometry), ddouble.h. */
@@ -124,6 +126,8 @@ int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *
     double ahs;
     dd->ready = 0;
     dd->logs = 0;
+    dd->c0s = 0;
+    dd->eAs = 0;
     o->dd = dd;
     o->sens = NULL;
     o->P2A = o->nA = 0.0; /* until computed: ws_orbit_physical reads them on EDOMAIN */
@@ -305,6 +309,161 @@ WS_NOINLINE double ws_orbit_F_integral(const ws_orbit *o, double W, double cp, d
         }
     }
     return W * o->h2 * (0.5 * pw) * sum;
+}
+
+/* The Gauss-Legendre rule (nodes x, weights wt, npt of each sign) for an
+ * integrand analytic inside the ellipse rho (the sum of its semi-axes over
+ * the half-length) about the interval: GL16 from rho = 3.6 (rho^-32 below
+ * 2e-18), GL8 from 30, GL4 from 1000; 0 below 3.6.  The error is about
+ * C rho^-2n, and C grows with the order of the pole: at rho^-2n = 1e-17
+ * (GL8 from 11, GL4 from 150) GL4 was 1.4e-14 off next to the fourth-order
+ * pole of ws_orbit_F_turning at P = 0 (h << P); from 30 and 1000 the
+ * largest errors on tests/reference/orbit_F_ref.h are those of GL16 alone
+ * (1.4e-15, tests/test_period_forms.c). */
+static int ws_gl_for_rho(double rho, const double **x, const double **wt)
+{
+    if (rho >= 1000.0) {
+        *x = ws_x4;
+        *wt = ws_w4;
+        return 2;
+    }
+    if (rho >= 30.0) {
+        *x = ws_x8;
+        *wt = ws_w8;
+        return 4;
+    }
+    if (rho >= 3.6) {
+        *x = ws_x16;
+        *wt = ws_w16;
+        return 8;
+    }
+    return 0;
+}
+
+/* rho of the ellipse about an interval of half-length hw that stays closer
+ * to it than d (its semi-minor axis d/hw: the ellipse lies within that
+ * distance of the interval). */
+static double ws_rho_of_distance(double d, double hw)
+{
+    double b = d / hw;
+    return b + sqrt(b * b + 1.0);
+}
+
+/*
+ * 1 - cos theta at the orbit point from the tangency limit c0 =
+ * h/sqrt(1 + h^2) (where P = 0), with no cancellation where the bracket of
+ * the closed form cancels because the orbit runs close to tangency: with
+ * n(c) = n(c0) + (P^2/B)(k - 1/(c + c0)) (c^2 - c0^2 = P^2/B) in
+ *   1 - cos theta = W(psi) h^2 int_{P(A)}^{P(psi)} n(c) dP/((P^2 + h^2) P^2)
+ * (c dc = P dP/B), the first part has the closed form
+ *   n(c0) (q h/(P P(A)) + (q - atan q)/h),  q = h (P - P(A))/(h^2 + P P(A)),
+ * (int dP/((P^2 + h^2) P^2) = (1/h^2)(1/P(A) - 1/P) - atan q/h^3), and the
+ * second is an integral of positive terms, analytic but for poles at
+ * P = +-i h:
+ *   (h^2/B) int (e2 B s + k P^2)/(B s^2 (P^2 + h^2)) dP,
+ * s = c + c0, e2 = 2 k c0 - 1 >= 0 (k (c + c0) - 1 = e2 + k P^2/(B s)),
+ * summed by Gauss-Legendre on the whole interval, the rule from the
+ * distance sqrt(P(A)^2 + h^2) of the poles from it (ws_gl_for_rho).
+ * Returns 1 with *F set, or 0 (nothing set) where it does not apply:
+ * e2 < 0, a longer interval, or n(c0) < 0 with its term more than half the
+ * other (then they would cancel).  Pp = P(psi), dPp = P(psi) - P(A),
+ * q as above, W = W(psi).  Relative error a few ulp (positive terms).
+ */
+WS_NOINLINE_SHARED int ws_orbit_F_tangency(const ws_orbit *o, double W, double Pp, double dPp, double q,
+                                    double *F)
+{
+    ws_orbit_dd *d = o->dd;
+    double hw = 0.5 * dPp, mid, sum = 0.0, t1, t2;
+    const double *x, *wt;
+    int npt, i;
+    if (d->c0s == 0) {
+        ws_dd h2 = ws_two_prod(o->h, o->h), B = ws_dd_add(ws_dd_make(1.0, 0.0), h2);
+        ws_dd c0 = ws_dd_div(ws_dd_make(o->h, 0.0), ws_dd_sqrt(B)), c02 = ws_dd_div(h2, B);
+        ws_dd n0 = ws_dd_add(ws_dd_sub(ws_dd_mul_d(c02, o->k), c0), ws_dd_make(o->l, 0.0));
+        ws_dd e2 = ws_dd_sub(ws_dd_mul_d(c0, 2.0 * o->k), ws_dd_make(1.0, 0.0));
+        d->c0 = c0.hi + c0.lo;
+        d->n0 = n0.hi + n0.lo;
+        d->e2 = e2.hi + e2.lo;
+        d->c0s = d->e2 >= 0.0 ? 1 : 2;
+    }
+    if (d->c0s != 1)
+        return 0;
+    npt = hw > 0.0 ? ws_gl_for_rho(ws_rho_of_distance(sqrt(o->P2A + o->h2), hw), &x, &wt) : 0;
+    if (npt == 0)
+        return 0;
+    mid = o->PA + hw;
+    for (i = 0; i < 2 * npt; i++) {
+        double P = i < npt ? mid - hw * x[i] : mid + hw * x[i - npt];
+        double Q = P * P + o->h2;
+        double s = sqrt(Q / o->B) + d->c0;
+        sum += wt[i < npt ? i : i - npt] * (d->e2 * o->B * s + o->k * P * P) / (o->B * s * s * Q);
+    }
+    t2 = (o->h2 / o->B) * hw * sum;
+    t1 = d->n0 * (q * o->h / (Pp * o->PA) + ws_q_minus_atan(q) * o->ih);
+    if (t1 < 0.0 && -t1 > 0.5 * t2)
+        return 0;
+    *F = W * (t1 + t2);
+    return 1;
+}
+
+/*
+ * 1 - cos theta at the orbit point as the integral of positive terms in P
+ * itself, with n(c) expanded about the turning point:
+ *   W(psi) h^2 int_{P(A)}^{P(psi)} n(c) dP/((P^2 + h^2) P^2),
+ * n(c) = n(cos A) + (c - cos A)(k (c + cos A) - 1), c - cos A =
+ * (P - P(A))(P + P(A))/(B (c + cos A)), k (c + cos A) - 1 =
+ * eA + k (c - cos A) with eA = 2 k cos A - 1 (once per orbit, from
+ * double-double below 1/2), all terms positive when eA >= 0; the integrand's poles are P = 0 (double)
+ * and P = +-i h (with the branch points of c), so the rule follows from the
+ * real-axis ellipse through 0, rho = (mid + sqrt(P(A) P))/hw, and the
+ * distance sqrt(P(A)^2 + h^2) of +-i h.  No expm1 per call as in
+ * ws_orbit_F_integral (in s = log P, which near tangency, P(A) -> 0,
+ * it needs; this form then does not apply).  Returns 1 with *F set, or 0:
+ * eA < 0, no double-double turning point (ws_orbit_dd_ready) or no rule
+ * (ws_gl_for_rho).
+ */
+WS_NOINLINE_SHARED int ws_orbit_F_turning(const ws_orbit *o, double W, double Pp, double dPp, double *F)
+{
+    ws_orbit_dd *d = o->dd;
+    double hw = 0.5 * dPp, mid = o->PA + hw, rho0, rhoh, sum = 0.0, invB = 1.0 / o->B;
+    const double *x, *wt;
+    int npt, i;
+    if (d->eAs == 2 || !(hw > 0.0))
+        return 0;
+    rho0 = (mid + sqrt(o->PA * Pp)) / hw;
+    rhoh = ws_rho_of_distance(sqrt(o->P2A + o->h2), hw);
+    npt = ws_gl_for_rho(rho0 < rhoh ? rho0 : rhoh, &x, &wt);
+    if (npt == 0)
+        return 0;
+    if (d->eAs == 0) { /* in double where that is within an ulp or two */
+        double e = 2.0 * o->k * o->cA - 1.0;
+        if (!(e >= 0.5)) {
+            ws_dd ed;
+            if (e < -1e-3 || !ws_orbit_dd_ready(o)) {
+                d->eAs = 2;
+                return 0;
+            }
+            ed = ws_dd_sub(ws_dd_mul_d(d->cA, 2.0 * o->k), ws_dd_make(1.0, 0.0));
+            e = ed.hi + ed.lo;
+        }
+        d->eA = e;
+        d->eAs = e >= 0.0 ? 1 : 2;
+        if (d->eAs != 1)
+            return 0;
+    }
+    for (i = 0; i < 2 * npt; i++) {
+        double dA = hw * (i < npt ? 1.0 - x[i] : 1.0 + x[i - npt]); /* P - P(A) */
+        double P = o->PA + dA;
+        double Q = P * P + o->h2;
+        double sc = sqrt(Q * invB) + o->cA; /* c + cos A */
+        double cc = dA * (P + o->PA) * invB; /* (c - cos A)(c + cos A) */
+        /* n(c) (c + cos A)^2 = n(cos A) sc^2 + cc (eA sc + k cc), with
+         * k (c + cos A) - 1 = eA + k (c - cos A) */
+        sum += wt[i < npt ? i : i - npt] * (o->nA * sc * sc + cc * (d->eA * sc + o->k * cc))
+               / (sc * sc * Q * P * P);
+    }
+    *F = W * o->h2 * hw * sum;
+    return 1;
 }
 
 /* The turning-point values in double-double (o->dd), computed on first
@@ -510,17 +669,24 @@ int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *m
     if (a + bma - amc <= WS_BETA_COND * beta) {
         F = sig * o->h2 * beta + (o->l * W * o->ih) * ws_q_minus_atan(q);
     } else {
-        /* the bracket cancels: the integral of positive terms, or where its
-         * rule needs many nodes and double-double resolves the bracket, the
-         * bracket in double-double (cheaper from about WS_BETA_DD_NODES) */
-        double dPp = o->B * sig / Sp, L = log1p(dPp / o->PA);
-        ws_gl_rule r;
-        ws_orbit_gl_panels(o, L, &r);
-        if (2 * r.m * r.npt > WS_BETA_DD_NODES && a + bma - amc <= WS_BETA_DD_COND * beta
-            && ws_orbit_dd_ready(o))
-            F = sig * o->h2 * ws_orbit_beta_dd(o, x) + (o->l * W * o->ih) * ws_q_minus_atan(q);
-        else
-            F = ws_orbit_F_integral(o, W, cp, up, dPp, L, &r);
+        /* the bracket cancels: the integral of positive terms in P where
+         * one of its two forms applies (a Gauss-Legendre sum without expm1:
+         * ~550 instructions a point, against ~2,300 for the double-double
+         * bracket and ~2,600 for the integral in log P), else in log P, or
+         * where that rule needs many nodes and double-double resolves the
+         * bracket, the bracket in double-double (cheaper from about
+         * WS_BETA_DD_NODES) */
+        double dPp = o->B * sig / Sp;
+        if (!ws_orbit_F_tangency(o, W, P, dPp, q, &F) && !ws_orbit_F_turning(o, W, P, dPp, &F)) {
+            double L = log1p(dPp / o->PA);
+            ws_gl_rule r;
+            ws_orbit_gl_panels(o, L, &r);
+            if (2 * r.m * r.npt > WS_BETA_DD_NODES && a + bma - amc <= WS_BETA_DD_COND * beta
+                && ws_orbit_dd_ready(o))
+                F = sig * o->h2 * ws_orbit_beta_dd(o, x) + (o->l * W * o->ih) * ws_q_minus_atan(q);
+            else
+                F = ws_orbit_F_integral(o, W, cp, up, dPp, L, &r);
+        }
     }
     if (!(F > 0.0) || !(F < 1.0))
         return WHEELSET_EDOMAIN;
