@@ -365,8 +365,8 @@ static double ws_rho_of_distance(double d, double hw)
  * summed by Gauss-Legendre on the whole interval, the rule from the
  * distance sqrt(P(A)^2 + h^2) of the poles from it (ws_gl_for_rho).
  * Returns 1 with *F set, or 0 (nothing set) where it does not apply:
- * e2 < 0, a longer interval, or n(c0) < 0 with its term more than half the
- * other (then they would cancel).  Pp = P(psi), dPp = P(psi) - P(A),
+ * e2 < 0, no rule (poles too close to the interval), or n(c0) < 0 with its
+ * term more than half the other (then they would cancel).  Pp = P(psi), dPp = P(psi) - P(A),
  * q as above, W = W(psi).  Relative error a few ulp (positive terms).
  */
 WS_NOINLINE_SHARED int ws_orbit_F_tangency(const ws_orbit *o, double W, double Pp, double dPp, double q,
@@ -413,8 +413,9 @@ WS_NOINLINE_SHARED int ws_orbit_F_tangency(const ws_orbit *o, double W, double P
  * n(c) = n(cos A) + (c - cos A)(k (c + cos A) - 1), c - cos A =
  * (P - P(A))(P + P(A))/(B (c + cos A)), k (c + cos A) - 1 =
  * eA + k (c - cos A) with eA = 2 k cos A - 1 (once per orbit, from
- * double-double below 1/2), all terms positive when eA >= 0; the integrand's poles are P = 0 (double)
- * and P = +-i h (with the branch points of c), so the rule follows from the
+ * double-double below 1/2), all terms positive when eA >= 0; the
+ * integrand's poles are P = 0 (double) and P = +-i h (with the branch
+ * points of c), so the rule follows from the
  * real-axis ellipse through 0, rho = (mid + sqrt(P(A) P))/hw, and the
  * distance sqrt(P(A)^2 + h^2) of +-i h.  No expm1 per call as in
  * ws_orbit_F_integral (in s = log P, which near tangency, P(A) -> 0,
