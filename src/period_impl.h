@@ -136,6 +136,18 @@ int ws_orbit_point(const ws_orbit *o, double psi, double x, double *g, double *m
                    ws_node *nd);
 int ws_orbit_dd_ready(const ws_orbit *o);
 
+/* n(cos A) below this fraction of its terms (ws_orbit_n_terms) is formed in
+ * double-double (ws_orbit_setup): its double value would lose more than 3
+ * digits. */
+#define WS_N_DD 1e-3
+
+/* The terms of n(cos A) = (k - 1 + l) + (1 - cos A)(1 - 2k + k (1 - cos A))
+ * as ws_n_of_u sums them: its double value is within a few ulp of them. */
+static inline double ws_orbit_n_terms(const ws_orbit *o)
+{
+    return o->kl + o->uA * fabs(1.0 - 2.0 * o->k) + o->k * o->uA * o->uA + o->l;
+}
+
 /* 1 - cos theta at an orbit point where the closed form's bracket cancels,
  * as sums of positive terms in P (period_orbit.c): 1 with *F set, 0 where
  * the form does not apply.  W = W(psi), Pp = P(psi), dPp = P(psi) - P(A),

@@ -31,10 +31,6 @@
  * Delta ~ 1e-5 from terms ~1, at h = 310). */
 #define WS_MARGIN_DD 5e-13
 
-/* n(cos A) below this fraction of its terms is formed in double-double
- * (ws_orbit_setup): its double value would lose more than 3 digits. */
-#define WS_N_DD 1e-3
-
 /* Gauss-Legendre 4, 8 and 16 on [-1, 1]: nonnegative nodes and their weights
  * (30-digit mpmath, Legendre roots by Newton). */
 static const double ws_x4[2] = { 0.86113631159405258, 0.33998104358485626 };
@@ -169,8 +165,7 @@ int ws_orbit_setup(const wheelset_model *m, double A, ws_orbit *o, ws_orbit_dd *
      * larger (rho = n(cos A)/(k - 1 + l)); the double value then carries a
      * relative error ~1e-16/rho, and every node's n(cos psi) inherits it
      * (ws_orbit_n): below 1e-3 of the terms it is formed in double-double */
-    if (fabs(o->nA) <= WS_N_DD * (o->kl + o->uA * fabs(1.0 - 2.0 * o->k) + o->k * o->uA * o->uA
-                                  + o->l))
+    if (fabs(o->nA) <= WS_N_DD * ws_orbit_n_terms(o))
         o->nA = ws_n_dd(o);
     if (!(o->nA > 0.0))
         return WHEELSET_EDOMAIN;
@@ -360,7 +355,7 @@ static double ws_rho_of_distance(double d, double hw)
  * (int dP/((P^2 + h^2) P^2) = (1/h^2)(1/P(A) - 1/P) - atan q/h^3), and the
  * second is an integral of positive terms, analytic but for poles at
  * P = +-i h:
- *   (h^2/B) int (e2 B s + k P^2)/(B s^2 (P^2 + h^2)) dP,
+ *   (h^2/B) int (e2 s + k P^2/B)/(s^2 (P^2 + h^2)) dP,
  * s = c + c0, e2 = 2 k c0 - 1 >= 0 (k (c + c0) - 1 = e2 + k P^2/(B s)),
  * summed by Gauss-Legendre on the whole interval, the rule from the
  * distance sqrt(P(A)^2 + h^2) of the poles from it (ws_gl_for_rho).
@@ -373,7 +368,7 @@ WS_NOINLINE_SHARED int ws_orbit_F_tangency(const ws_orbit *o, double W, double P
                                     double *F)
 {
     ws_orbit_dd *d = o->dd;
-    double hw = 0.5 * dPp, mid, sum = 0.0, t1, t2;
+    double hw = 0.5 * dPp, mid, sum = 0.0, t1, t2, invB;
     const double *x, *wt;
     int npt, i;
     if (d->c0s == 0) {
@@ -392,13 +387,14 @@ WS_NOINLINE_SHARED int ws_orbit_F_tangency(const ws_orbit *o, double W, double P
     if (npt == 0)
         return 0;
     mid = o->PA + hw;
+    invB = 1.0 / o->B;
     for (i = 0; i < 2 * npt; i++) {
         double P = i < npt ? mid - hw * x[i] : mid + hw * x[i - npt];
         double Q = P * P + o->h2;
-        double s = sqrt(Q / o->B) + d->c0;
-        sum += wt[i < npt ? i : i - npt] * (d->e2 * o->B * s + o->k * P * P) / (o->B * s * s * Q);
+        double s = sqrt(Q * invB) + d->c0;
+        sum += wt[i < npt ? i : i - npt] * (d->e2 * s + o->k * P * P * invB) / (s * s * Q);
     }
-    t2 = (o->h2 / o->B) * hw * sum;
+    t2 = o->h2 * invB * hw * sum;
     t1 = d->n0 * (q * o->h / (Pp * o->PA) + ws_q_minus_atan(q) * o->ih);
     if (t1 < 0.0 && -t1 > 0.5 * t2)
         return 0;

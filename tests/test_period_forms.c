@@ -68,11 +68,10 @@ static void form_inputs(const ws_orbit *o, double psi, double x, double *W, doub
  * factor. */
 static double input_rounding(const ws_orbit *o)
 {
-    double tn = o->kl + o->uA * fabs(1.0 - 2.0 * o->k) + o->k * o->uA * o->uA + o->l;
-    double t = 0.0;
+    double tn = ws_orbit_n_terms(o), t = 0.0;
     if (!o->tangent)
         t += 2.0 * DBL_EPSILON * (o->cA * o->cA + o->h2 * o->sA2) / o->P2A;
-    if (o->nA > 1e-3 * tn)
+    if (o->nA > WS_N_DD * tn)
         t += 2.0 * DBL_EPSILON * tn / o->nA;
     return t;
 }
